@@ -1,0 +1,1273 @@
+//! The C ABI of FMI 2.0 Co-Simulation. This is the only module with `unsafe` code: it turns raw
+//! pointers into slices and strings, checks every argument, catches every panic, and hands the call to
+//! the safe [`Instance`]. The [`export_fmu!`](crate::export_fmu) macro emits the 34 unprefixed
+//! `fmi2*` symbols of a model crate, each a one-line call into a generic function here.
+//!
+//! Every function has the same shape: check the arguments (log and return `fmi2Error` if they are bad),
+//! do the work inside `catch_unwind`, return the worst status.
+
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use crate::instance::{Instance, Meta, Sink, Snapshot, State, Status};
+use crate::model::Model;
+
+pub type Fmi2Component = *mut c_void;
+pub type Fmi2ComponentEnvironment = *mut c_void;
+pub type Fmi2FmuState = *mut c_void;
+pub type Fmi2Status = c_int;
+pub type Fmi2Boolean = c_int;
+pub type Fmi2ValueReference = u32;
+
+/// `fmi2CallbackLogger`: C-variadic, printf-style. We always pass a finished, `%`-escaped message.
+pub type Fmi2CallbackLogger = Option<
+    unsafe extern "C" fn(
+        Fmi2ComponentEnvironment,
+        *const c_char,
+        Fmi2Status,
+        *const c_char,
+        *const c_char,
+        ...
+    ),
+>;
+
+/// `fmi2CallbackFunctions`, copied by value at instantiation (FMI 2.0.5: the pointer is only valid
+/// during the call). Every member may be NULL.
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub struct Fmi2CallbackFunctions {
+    pub logger: Fmi2CallbackLogger,
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status)>,
+    pub component_environment: Fmi2ComponentEnvironment,
+}
+
+const FMI2_CO_SIMULATION: c_int = 1;
+const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
+const FMI2_TERMINATED: c_int = 3;
+
+/// An instance as the importer sees it.
+pub struct Component<M: Model> {
+    pub inst: Instance<M>,
+    /// Results of the last `fmi2GetString`: valid until the next call, as the standard requires.
+    strings: Vec<CString>,
+    /// The resource folder, if the importer gave a usable one.
+    pub resource_dir: Option<PathBuf>,
+}
+
+/// The importer's logger with its environment and our copy of the instance name.
+struct CLogger {
+    logger: unsafe extern "C" fn(
+        Fmi2ComponentEnvironment,
+        *const c_char,
+        Fmi2Status,
+        *const c_char,
+        *const c_char,
+        ...
+    ),
+    env: Fmi2ComponentEnvironment,
+    name: CString,
+}
+
+// SAFETY: the environment pointer is only handed back to the importer's own logger, which the standard
+// requires to be callable from any thread that calls into the FMU.
+unsafe impl Send for CLogger {}
+
+impl CLogger {
+    fn emit(&self, status: Status, category: &str, message: &str) {
+        let cat = category_cstr(category);
+        let msg = c_message(message);
+        // SAFETY: all three strings are valid NUL-terminated C strings for the duration of the call; the
+        // message contains no unescaped `%`, so the variadic logger reads no arguments.
+        unsafe {
+            (self.logger)(
+                self.env,
+                self.name.as_ptr(),
+                status as Fmi2Status,
+                cat.as_ptr(),
+                msg.as_ptr(),
+            )
+        }
+    }
+}
+
+fn category_cstr(category: &str) -> &'static CStr {
+    match category {
+        "logEvents" => c"logEvents",
+        "logStatusWarning" => c"logStatusWarning",
+        "logStatusDiscard" => c"logStatusDiscard",
+        "logStatusError" => c"logStatusError",
+        "logStatusFatal" => c"logStatusFatal",
+        _ => c"logAll",
+    }
+}
+
+/// The message as a C string: `%` doubled (importers run it through printf), NUL bytes replaced.
+pub fn c_message(message: &str) -> CString {
+    let escaped = message.replace('%', "%%").replace('\0', " ");
+    CString::new(escaped).expect("NUL bytes were replaced")
+}
+
+fn panic_text(p: Box<dyn std::any::Any + Send>) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_string()
+    }
+}
+
+/// Run `f` on the component behind `c`, catching panics.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by [`instantiate`] for the same model type and not yet freed.
+unsafe fn with<M: Model>(
+    c: Fmi2Component,
+    function: &'static str,
+    f: impl FnOnce(&mut Component<M>) -> Status,
+) -> Fmi2Status {
+    if c.is_null() {
+        // No instance, so no logger to tell.
+        return Status::Error as Fmi2Status;
+    }
+    // SAFETY: guaranteed by the caller (the importer passes back what fmi2Instantiate returned).
+    let comp = unsafe { &mut *(c as *mut Component<M>) };
+    match catch_unwind(AssertUnwindSafe(|| f(comp))) {
+        Ok(s) => s as Fmi2Status,
+        Err(p) => {
+            let what = panic_text(p);
+            let _ = catch_unwind(AssertUnwindSafe(|| comp.inst.set_fatal(function, &what)));
+            Status::Fatal as Fmi2Status
+        }
+    }
+}
+
+/// A slice from a C array, or an error message naming the argument.
+///
+/// # Safety
+/// If non-NULL, `p` must point to `n` readable elements.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("argument {what} must not be NULL"));
+    }
+    // SAFETY: non-NULL and, by the caller's contract, n elements long.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// # Safety
+/// If non-NULL, `p` must point to `n` writable elements.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("argument {what} must not be NULL"));
+    }
+    // SAFETY: as above.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A C string as UTF-8, or None if NULL or not UTF-8.
+///
+/// # Safety
+/// If non-NULL, `p` must be a NUL-terminated string.
+unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: by the caller's contract.
+    unsafe { CStr::from_ptr(p) }.to_str().ok()
+}
+
+// ------------------------------------------------------------------------------------------ common
+
+pub fn types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid for the duration of the call, as the standard requires.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model>(
+    meta: fn() -> Arc<Meta<M>>,
+    instance_name: *const c_char,
+    fmu_type: c_int,
+    guid: *const c_char,
+    resource_location: *const c_char,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the importer passes NULL or a valid struct; we copy it by value.
+        let cb: Option<Fmi2CallbackFunctions> = unsafe { functions.as_ref() }.copied();
+        // SAFETY: NULL or a NUL-terminated string.
+        let name_s = unsafe { cstr(instance_name) }.unwrap_or("").to_string();
+        let logger = cb.and_then(|cb| {
+            cb.logger.map(|l| CLogger {
+                logger: l,
+                env: cb.component_environment,
+                name: c_message(if name_s.is_empty() { "?" } else { &name_s }),
+            })
+        });
+        let early_fail = |msg: &str| {
+            if let Some(l) = &logger {
+                l.emit(Status::Error, "logStatusError", msg);
+            }
+            std::ptr::null_mut::<c_void>()
+        };
+        if instance_name.is_null() || name_s.is_empty() {
+            return early_fail("fmi2Instantiate: instanceName must be a non-empty string");
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return early_fail(&format!(
+                "fmi2Instantiate: fmuType = {fmu_type} requested, but {} is a Co-Simulation FMU only (fmi2CoSimulation = 1)",
+                M::INFO.name
+            ));
+        }
+        let meta = meta();
+        // SAFETY: NULL or a NUL-terminated string.
+        match unsafe { cstr(guid) } {
+            Some(g) if g == meta.guid => {}
+            other => {
+                return early_fail(&format!(
+                    "fmi2Instantiate: Wrong GUID {:?}; this {} FMU has GUID {}",
+                    other.unwrap_or("(NULL)"),
+                    M::INFO.name,
+                    meta.guid
+                ));
+            }
+        }
+        let sink = match logger {
+            Some(l) => Sink::Callback(Box::new(move |s, c, m| l.emit(s, c, m))),
+            None => Sink::Callback(Box::new(|_, _, _| {})),
+        };
+        let mut inst = Instance::with_meta(meta, &name_s, sink, logging_on != 0);
+        // SAFETY: NULL or a NUL-terminated string.
+        let resource_dir = match unsafe { cstr(resource_location) } {
+            None => None,
+            Some(uri) => match crate::uri::resource_path(uri) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    inst.fail(
+                        Status::Warning,
+                        &format!("fmi2Instantiate: ignoring fmuResourceLocation: {e}"),
+                    );
+                    None
+                }
+            },
+        };
+        inst.log(
+            Status::Ok,
+            "logEvents",
+            &format!(
+                "fmi2Instantiate: {} instance {name_s} created",
+                M::INFO.name
+            ),
+        );
+        let comp = Box::new(Component {
+            inst,
+            strings: Vec::new(),
+            resource_dir,
+        });
+        Box::into_raw(comp) as Fmi2Component
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// `c` must be NULL or a live pointer from [`instantiate`] of the same model; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: the pointer came from Box::into_raw in instantiate.
+    let comp = unsafe { Box::from_raw(c as *mut Component<M>) };
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(comp)));
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// `categories` must be NULL or point to `n` C strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n: usize,
+    categories: *const *const c_char,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: see function contract.
+    let cats = unsafe { slice(categories, n, "categories") };
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let cats = match cats {
+                Ok(c) => c,
+                Err(e) => return comp.inst.fail(Status::Error, &format!("{F}: {e}")),
+            };
+            let mut names = Vec::with_capacity(cats.len());
+            for &p in cats {
+                // SAFETY: each entry is NULL or a C string.
+                match cstr(p) {
+                    Some(s) => names.push(s),
+                    None => {
+                        return comp.inst.fail(
+                            Status::Error,
+                            &format!("{F}: a category is NULL or not UTF-8"),
+                        );
+                    }
+                }
+            }
+            comp.inst.set_debug_logging(logging_on != 0, &names)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn setup_experiment<M: Model>(
+    c: Fmi2Component,
+    _tolerance_defined: Fmi2Boolean,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: f64,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2SetupExperiment", |comp| {
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            comp.inst.setup_experiment(start_time, stop)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2EnterInitializationMode", |comp| {
+            comp.inst.enter_initialization_mode()
+        })
+    }
+}
+
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2ExitInitializationMode", |comp| {
+            comp.inst.exit_initialization_mode()
+        })
+    }
+}
+
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    unsafe { with::<M>(c, "fmi2Terminate", |comp| comp.inst.terminate()) }
+}
+
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    unsafe { with::<M>(c, "fmi2Reset", |comp| comp.inst.reset()) }
+}
+
+// ------------------------------------------------------------------------------------------ values
+
+macro_rules! getter {
+    ($fname:ident, $cname:literal, $cty:ty, $rty:ty, $init:expr, $get:ident, $conv:expr) => {
+        /// # Safety
+        /// `vr` and `value` must be NULL or point to `nvr` elements.
+        pub unsafe fn $fname<M: Model>(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *mut $cty,
+        ) -> Fmi2Status {
+            const F: &str = $cname;
+            // SAFETY: see function contract.
+            let vrs = unsafe { slice(vr, nvr, "vr") };
+            let out = unsafe { slice_mut(value, nvr, "value") };
+            unsafe {
+                with::<M>(c, F, |comp| {
+                    let (vrs, out) = match (vrs, out) {
+                        (Ok(a), Ok(b)) => (a, b),
+                        (Err(e), _) | (_, Err(e)) => {
+                            return comp.inst.fail(Status::Error, &format!("{F}: {e}"));
+                        }
+                    };
+                    let mut tmp: Vec<$rty> = vec![$init; vrs.len()];
+                    let s = comp.inst.$get(vrs, &mut tmp);
+                    if s <= Status::Warning {
+                        for (o, t) in out.iter_mut().zip(tmp) {
+                            *o = $conv(t);
+                        }
+                    }
+                    s
+                })
+            }
+        }
+    };
+}
+
+getter!(get_real, "fmi2GetReal", f64, f64, 0.0, get_real, |x| x);
+getter!(
+    get_integer,
+    "fmi2GetInteger",
+    c_int,
+    i32,
+    0,
+    get_integer,
+    |x| x
+);
+getter!(
+    get_boolean,
+    "fmi2GetBoolean",
+    Fmi2Boolean,
+    bool,
+    false,
+    get_boolean,
+    |x: bool| x as Fmi2Boolean
+);
+
+macro_rules! setter {
+    ($fname:ident, $cname:literal, $cty:ty, $set:ident, $conv:expr) => {
+        /// # Safety
+        /// `vr` and `value` must be NULL or point to `nvr` elements.
+        pub unsafe fn $fname<M: Model>(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *const $cty,
+        ) -> Fmi2Status {
+            const F: &str = $cname;
+            // SAFETY: see function contract.
+            let vrs = unsafe { slice(vr, nvr, "vr") };
+            let vals = unsafe { slice(value, nvr, "value") };
+            unsafe {
+                with::<M>(c, F, |comp| {
+                    let (vrs, vals) = match (vrs, vals) {
+                        (Ok(a), Ok(b)) => (a, b),
+                        (Err(e), _) | (_, Err(e)) => {
+                            return comp.inst.fail(Status::Error, &format!("{F}: {e}"));
+                        }
+                    };
+                    let conv: Vec<_> = vals.iter().map(|&v| $conv(v)).collect();
+                    comp.inst.$set(vrs, &conv)
+                })
+            }
+        }
+    };
+}
+
+setter!(set_real, "fmi2SetReal", f64, set_real, |x: f64| x);
+setter!(
+    set_integer,
+    "fmi2SetInteger",
+    c_int,
+    set_integer,
+    |x: c_int| x
+);
+setter!(
+    set_boolean,
+    "fmi2SetBoolean",
+    Fmi2Boolean,
+    set_boolean,
+    |x: Fmi2Boolean| x != 0
+);
+
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements.
+pub unsafe fn get_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut *const c_char,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetString";
+    // SAFETY: see function contract.
+    let vrs = unsafe { slice(vr, nvr, "vr") };
+    let out = unsafe { slice_mut(value, nvr, "value") };
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let (vrs, out) = match (vrs, out) {
+                (Ok(a), Ok(b)) => (a, b),
+                (Err(e), _) | (_, Err(e)) => {
+                    return comp.inst.fail(Status::Error, &format!("{F}: {e}"));
+                }
+            };
+            let mut tmp = vec![String::new(); vrs.len()];
+            let s = comp.inst.get_string(vrs, &mut tmp);
+            if s <= Status::Warning {
+                comp.strings = tmp
+                    .into_iter()
+                    .map(|t| CString::new(t.replace('\0', " ")).expect("NULs replaced"))
+                    .collect();
+                for (o, cs) in out.iter_mut().zip(&comp.strings) {
+                    *o = cs.as_ptr();
+                }
+            }
+            s
+        })
+    }
+}
+
+/// # Safety
+/// `vr` and `value` must be NULL or point to `nvr` elements; each string NULL or NUL-terminated.
+pub unsafe fn set_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const *const c_char,
+) -> Fmi2Status {
+    const F: &str = "fmi2SetString";
+    // SAFETY: see function contract.
+    let vrs = unsafe { slice(vr, nvr, "vr") };
+    let vals = unsafe { slice(value, nvr, "value") };
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let (vrs, vals) = match (vrs, vals) {
+                (Ok(a), Ok(b)) => (a, b),
+                (Err(e), _) | (_, Err(e)) => {
+                    return comp.inst.fail(Status::Error, &format!("{F}: {e}"));
+                }
+            };
+            let mut strings = Vec::with_capacity(vals.len());
+            for &p in vals {
+                // SAFETY: NULL or a C string.
+                match cstr(p) {
+                    Some(s) => strings.push(s.to_string()),
+                    None => {
+                        return comp
+                            .inst
+                            .fail(Status::Error, &format!("{F}: a value is NULL or not UTF-8"));
+                    }
+                }
+            }
+            comp.inst.set_string(vrs, &strings)
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------ FMU state
+
+/// # Safety
+/// `state` must be NULL or point to a state pointer that is NULL or came from this model.
+pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            if state.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: argument FMUstate must not be NULL"),
+                );
+            }
+            if comp.inst.state() == State::Fatal {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: the instance is broken by an earlier fatal error"),
+                );
+            }
+            let snap = comp.inst.save_state();
+            // SAFETY: `state` is non-NULL; `*state` is NULL or a snapshot we allocated earlier.
+            let slot = &mut *state;
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(snap)) as Fmi2FmuState;
+            } else {
+                *(*slot as *mut Snapshot<M>) = snap;
+            }
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// `state` must be NULL or a state from this model.
+pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            if state.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: argument FMUstate must not be NULL"),
+                );
+            }
+            // SAFETY: non-NULL and, by contract, one of our snapshots.
+            let snap = &*(state as *const Snapshot<M>);
+            comp.inst.restore_state(snap)
+        })
+    }
+}
+
+/// # Safety
+/// `state` must be NULL or point to a state pointer that is NULL or came from this model.
+pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2FreeFMUstate", |_comp| {
+            if state.is_null() || (*state).is_null() {
+                return Status::Ok;
+            }
+            // SAFETY: allocated by get_fmu_state or deserialize_fmu_state.
+            drop(Box::from_raw(*state as *mut Snapshot<M>));
+            *state = std::ptr::null_mut();
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// `state` must be NULL or a state from this model; `size` NULL or writable.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            if state.is_null() || size.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: arguments FMUstate and size must not be NULL"),
+                );
+            }
+            let snap = &*(state as *const Snapshot<M>);
+            match comp.inst.serialize_state(snap) {
+                Ok(bytes) => {
+                    *size = bytes.len();
+                    Status::Ok
+                }
+                Err(e) => comp.inst.fail(Status::Error, &format!("{F}: {e}")),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `state` must be NULL or a state from this model; `bytes` NULL or `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut u8,
+    size: usize,
+) -> Fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            if state.is_null() || bytes.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: arguments FMUstate and serializedState must not be NULL"),
+                );
+            }
+            let snap = &*(state as *const Snapshot<M>);
+            match comp.inst.serialize_state(snap) {
+                Ok(data) if data.len() <= size => {
+                    std::ptr::copy_nonoverlapping(data.as_ptr(), bytes, data.len());
+                    Status::Ok
+                }
+                Ok(data) => comp.inst.fail(
+                    Status::Error,
+                    &format!(
+                        "{F}: buffer of {size} bytes is too small; fmi2SerializedFMUstateSize says {}",
+                        data.len()
+                    ),
+                ),
+                Err(e) => comp.inst.fail(Status::Error, &format!("{F}: {e}")),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `bytes` NULL or `size` readable bytes; `state` NULL or pointing to NULL or a state of this model.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    bytes: *const u8,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    let data = unsafe { slice(bytes, size, "serializedState") };
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let data = match data {
+                Ok(d) => d,
+                Err(e) => return comp.inst.fail(Status::Error, &format!("{F}: {e}")),
+            };
+            if state.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: argument FMUstate must not be NULL"),
+                );
+            }
+            match comp.inst.deserialize_state(data) {
+                Ok(snap) => {
+                    let slot = &mut *state;
+                    if slot.is_null() {
+                        *slot = Box::into_raw(Box::new(snap)) as Fmi2FmuState;
+                    } else {
+                        *(*slot as *mut Snapshot<M>) = snap;
+                    }
+                    Status::Ok
+                }
+                Err(e) => comp.inst.fail(Status::Error, &format!("{F}: {e}")),
+            }
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------ unsupported
+
+/// Directional derivatives, input interpolation, output derivatives and step cancellation are not
+/// provided (the capability flags say so); each call is refused with a log.
+///
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn unsupported<M: Model>(
+    c: Fmi2Component,
+    function: &'static str,
+    why: &str,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, function, |comp| {
+            comp.inst
+                .fail(Status::Error, &format!("{function}: not supported: {why}"))
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------ co-simulation
+
+/// # Safety
+/// `c` as for every entry point.
+pub unsafe fn do_step<M: Model>(
+    c: Fmi2Component,
+    current: f64,
+    h: f64,
+    _no_set_prior: Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe { with::<M>(c, "fmi2DoStep", |comp| comp.inst.do_step(current, h)) }
+}
+
+/// # Safety
+/// `value` NULL or writable.
+pub unsafe fn get_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2GetStatus", |comp| {
+            comp.inst.fail(
+                Status::Discard,
+                &format!("fmi2GetStatus: status kind {kind} is not available (the FMU never returns fmi2Pending)"),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `value` NULL or writable.
+pub unsafe fn get_real_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut f64,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            if value.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: argument value must not be NULL"),
+                );
+            }
+            if kind == FMI2_LAST_SUCCESSFUL_TIME {
+                *value = comp.inst.last_successful_time();
+                Status::Ok
+            } else {
+                comp.inst.fail(
+                    Status::Discard,
+                    &format!("{F}: only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is available, not {kind}"),
+                )
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `value` NULL or writable.
+pub unsafe fn get_integer_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2GetIntegerStatus", |comp| {
+            comp.inst.fail(
+                Status::Discard,
+                &format!("fmi2GetIntegerStatus: status kind {kind} is not available"),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `value` NULL or writable.
+pub unsafe fn get_boolean_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    unsafe {
+        with::<M>(c, F, |comp| {
+            if value.is_null() {
+                return comp.inst.fail(
+                    Status::Error,
+                    &format!("{F}: argument value must not be NULL"),
+                );
+            }
+            if kind == FMI2_TERMINATED {
+                *value = comp.inst.terminated() as Fmi2Boolean;
+                Status::Ok
+            } else {
+                comp.inst.fail(
+                    Status::Discard,
+                    &format!(
+                        "{F}: only fmi2Terminated ({FMI2_TERMINATED}) is available, not {kind}"
+                    ),
+                )
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `value` NULL or writable.
+pub unsafe fn get_string_status<M: Model>(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut *const c_char,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, "fmi2GetStringStatus", |comp| {
+            comp.inst.fail(
+                Status::Discard,
+                &format!("fmi2GetStringStatus: status kind {kind} is not available"),
+            )
+        })
+    }
+}
+
+/// Emit the 34 FMI 2.0 Co-Simulation functions of a model crate, unprefixed, each a call into the
+/// generic implementation in [`ffi`](crate::ffi). Use once, at the crate root: `export_fmu!(MyModel);`
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        /// The metadata of this FMU, built once per process (read-only afterwards).
+        #[doc(hidden)]
+        pub fn __fmi2_meta() -> ::std::sync::Arc<$crate::Meta<$model>> {
+            static META: ::std::sync::OnceLock<::std::sync::Arc<$crate::Meta<$model>>> =
+                ::std::sync::OnceLock::new();
+            ::std::sync::Arc::clone(META.get_or_init(|| ::std::sync::Arc::new($crate::Meta::new())))
+        }
+
+        #[doc(hidden)]
+        pub mod __fmi2_exports {
+            use super::*;
+            use ::std::ffi::{c_char, c_int, c_void};
+            use $crate::ffi::{
+                self as f, Fmi2Boolean, Fmi2CallbackFunctions, Fmi2Component, Fmi2FmuState,
+                Fmi2Status, Fmi2ValueReference as Vr,
+            };
+            type M = $model;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                f::types_platform()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                f::version()
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Fmi2Component,
+                on: Fmi2Boolean,
+                n: usize,
+                cats: *const *const c_char,
+            ) -> Fmi2Status {
+                unsafe { f::set_debug_logging::<M>(c, on, n, cats) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: *const c_char,
+                ty: c_int,
+                guid: *const c_char,
+                res: *const c_char,
+                cb: *const Fmi2CallbackFunctions,
+                visible: Fmi2Boolean,
+                logging: Fmi2Boolean,
+            ) -> Fmi2Component {
+                unsafe {
+                    f::instantiate::<M>(
+                        super::__fmi2_meta,
+                        name,
+                        ty,
+                        guid,
+                        res,
+                        cb,
+                        visible,
+                        logging,
+                    )
+                }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+                unsafe { f::free_instance::<M>(c) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Fmi2Component,
+                tol_def: Fmi2Boolean,
+                tol: f64,
+                start: f64,
+                stop_def: Fmi2Boolean,
+                stop: f64,
+            ) -> Fmi2Status {
+                unsafe { f::setup_experiment::<M>(c, tol_def, tol, start, stop_def, stop) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { f::enter_initialization_mode::<M>(c) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { f::exit_initialization_mode::<M>(c) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+                unsafe { f::terminate::<M>(c) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+                unsafe { f::reset::<M>(c) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *mut f64,
+            ) -> Fmi2Status {
+                unsafe { f::get_real::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *mut c_int,
+            ) -> Fmi2Status {
+                unsafe { f::get_integer::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { f::get_boolean::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *mut *const c_char,
+            ) -> Fmi2Status {
+                unsafe { f::get_string::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *const f64,
+            ) -> Fmi2Status {
+                unsafe { f::set_real::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *const c_int,
+            ) -> Fmi2Status {
+                unsafe { f::set_integer::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *const Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { f::set_boolean::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Fmi2Component,
+                vr: *const Vr,
+                n: usize,
+                v: *const *const c_char,
+            ) -> Fmi2Status {
+                unsafe { f::set_string::<M>(c, vr, n, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { f::get_fmu_state::<M>(c, s) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { f::set_fmu_state::<M>(c, s) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { f::free_fmu_state::<M>(c, s) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                size: *mut usize,
+            ) -> Fmi2Status {
+                unsafe { f::serialized_fmu_state_size::<M>(c, s, size) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                bytes: *mut u8,
+                size: usize,
+            ) -> Fmi2Status {
+                unsafe { f::serialize_fmu_state::<M>(c, s, bytes, size) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Fmi2Component,
+                bytes: *const u8,
+                size: usize,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { f::deserialize_fmu_state::<M>(c, bytes, size, s) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Fmi2Component,
+                _u: *const Vr,
+                _nu: usize,
+                _k: *const Vr,
+                _nk: usize,
+                _dk: *const f64,
+                _du: *mut f64,
+            ) -> Fmi2Status {
+                unsafe {
+                    f::unsupported::<M>(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        "providesDirectionalDerivative=\"false\"",
+                    )
+                }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Vr,
+                _n: usize,
+                _o: *const c_int,
+                _v: *const f64,
+            ) -> Fmi2Status {
+                unsafe {
+                    f::unsupported::<M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        "canInterpolateInputs=\"false\"",
+                    )
+                }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Vr,
+                _n: usize,
+                _o: *const c_int,
+                _v: *mut f64,
+            ) -> Fmi2Status {
+                unsafe {
+                    f::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        "maxOutputDerivativeOrder=\"0\"",
+                    )
+                }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Fmi2Component,
+                t: f64,
+                h: f64,
+                no_prior: Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { f::do_step::<M>(c, t, h, no_prior) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+                unsafe {
+                    f::unsupported::<M>(
+                        c,
+                        "fmi2CancelStep",
+                        "steps are synchronous (canRunAsynchronuously=\"false\")",
+                    )
+                }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Fmi2Component,
+                k: c_int,
+                v: *mut c_int,
+            ) -> Fmi2Status {
+                unsafe { f::get_status::<M>(c, k, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Fmi2Component,
+                k: c_int,
+                v: *mut f64,
+            ) -> Fmi2Status {
+                unsafe { f::get_real_status::<M>(c, k, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Fmi2Component,
+                k: c_int,
+                v: *mut c_int,
+            ) -> Fmi2Status {
+                unsafe { f::get_integer_status::<M>(c, k, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Fmi2Component,
+                k: c_int,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { f::get_boolean_status::<M>(c, k, v) }
+            }
+            /// # Safety
+            /// FMI 2.0 contract.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Fmi2Component,
+                k: c_int,
+                v: *mut *const c_char,
+            ) -> Fmi2Status {
+                unsafe { f::get_string_status::<M>(c, k, v) }
+            }
+
+            #[allow(dead_code)]
+            fn _unused(_: *mut c_void) {}
+        }
+    };
+}

@@ -1,0 +1,27 @@
+//! # fmi2-export
+//!
+//! The shared FMI 2.0 Co-Simulation export layer of this workspace. A model crate writes its equations
+//! (a struct implementing [`Model`]) and one table of its variables ([`VarTable`]); `export_fmu!(Model)`
+//! emits the whole C API, and the crate's tool binary ([`tool::main`]) generates `modelDescription.xml`
+//! and packages the `.fmu`.
+//!
+//! - [`model`]: the model trait and the variable table.
+//! - [`instance`]: the safe instance core (state machine, values, sub-stepping, FMU state, logging).
+//! - [`ffi`]: the C ABI, the only place with `unsafe` code.
+//! - [`xml`]: modelDescription.xml and the GUID.
+//! - [`package`], [`tool`]: `.fmu` writing and the per-crate command-line tool.
+//! - [`rng`]: a seeded, serializable random number generator for models.
+
+pub mod ffi;
+pub mod instance;
+pub mod model;
+pub mod package;
+pub mod rng;
+pub mod tool;
+pub mod uri;
+pub mod xml;
+
+pub use instance::{Instance, LogRecord, Meta, Sink, Snapshot, State, Status};
+pub use model::{
+    Causality, Initial, Model, ModelError, ModelInfo, StepOutcome, VarTable, Variability,
+};

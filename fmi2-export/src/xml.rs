@@ -1,0 +1,455 @@
+//! Generation of `modelDescription.xml` from a model's variable table (with `quick-xml`), the checks a
+//! table must pass, and the GUID: a hash of the description itself, so that it changes exactly when the
+//! interface (or its documentation) changes.
+
+use std::collections::BTreeSet;
+use std::collections::HashSet;
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+
+use crate::instance::LOG_CATEGORIES;
+use crate::model::{Causality, Initial, Kind, Model, Var, VarTable, Variability};
+
+/// The placeholder hashed in place of the GUID.
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// Check a variable table against the FMI 2.0 rules that the schema and FMPy's validator enforce.
+pub fn check_table<M>(t: &VarTable<M>) -> Result<(), String> {
+    let mut names = HashSet::new();
+    names.insert("time");
+    for v in &t.vars {
+        if !names.insert(v.name) {
+            return Err(format!("variable name {} is declared twice", v.name));
+        }
+        if v.name.is_empty() || v.name.chars().any(|c| c.is_control()) {
+            return Err(format!(
+                "variable name {:?} is empty or has control characters",
+                v.name
+            ));
+        }
+        if v.description.trim().is_empty() {
+            return Err(format!("variable {} has no description", v.name));
+        }
+        legal(v)?;
+        if let Kind::Real {
+            unit,
+            start,
+            min,
+            max,
+            ..
+        } = &v.kind
+        {
+            if unit.is_empty() {
+                return Err(format!("Real variable {} has no unit", v.name));
+            }
+            for (what, x) in [("start", start), ("min", min), ("max", max)] {
+                if let Some(x) = x
+                    && !x.is_finite()
+                {
+                    return Err(format!("{what} of {} is not finite", v.name));
+                }
+            }
+            if let (Some(lo), Some(hi)) = (min, max) {
+                if lo > hi {
+                    return Err(format!("range of {} is inverted", v.name));
+                }
+                if let Some(s) = start
+                    && (s < lo || s > hi)
+                {
+                    return Err(format!("start {s} of {} is outside [{lo}, {hi}]", v.name));
+                }
+            }
+        }
+        let needs_start = v.causality == Causality::Input
+            || matches!(v.initial, Some(Initial::Exact) | Some(Initial::Approx));
+        if needs_start && !v.has_start() {
+            return Err(format!("{} needs a start value", v.name));
+        }
+        if v.initial == Some(Initial::Calculated) && v.has_start() {
+            return Err(format!(
+                "{} is calculated and must not have a start value",
+                v.name
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The legal (causality, variability, initial) combinations of FMI 2.0, section 2.2.7.
+fn legal<M>(v: &Var<M>) -> Result<(), String> {
+    use Causality as C;
+    use Variability as V;
+    let ok_cv = match (v.causality, v.variability) {
+        (C::Parameter | C::CalculatedParameter, V::Fixed | V::Tunable) => true,
+        (C::Input, V::Discrete | V::Continuous) => true,
+        (C::Output, V::Constant | V::Discrete | V::Continuous) => true,
+        (C::Local, _) => true,
+        (C::Independent, V::Continuous) => false, // only `time`, emitted by the layer
+        _ => false,
+    };
+    if !ok_cv {
+        return Err(format!(
+            "{}: causality {} with variability {} is not allowed",
+            v.name,
+            v.causality.as_str(),
+            v.variability.as_str()
+        ));
+    }
+    if v.variability == V::Continuous && !matches!(v.kind, Kind::Real { .. }) {
+        return Err(format!("{}: only Real variables can be continuous", v.name));
+    }
+    let ok_initial = matches!(
+        (v.causality, v.initial),
+        (C::Parameter, Some(Initial::Exact))
+            | (
+                C::CalculatedParameter,
+                Some(Initial::Approx | Initial::Calculated)
+            )
+            | (C::Input, None)
+            | (C::Output | C::Local, Some(_))
+    );
+    if !ok_initial {
+        return Err(format!(
+            "{}: initial {:?} is not allowed for its causality",
+            v.name, v.initial
+        ));
+    }
+    Ok(())
+}
+
+/// Shortest text that reads back as the same `f64` (Rust's `Display` for floats).
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+/// Base units (SI exponents) of the unit names used by this project's models.
+fn base_unit(name: &str) -> Option<Vec<(&'static str, i32)>> {
+    let u = match name {
+        "1" | "rad" => vec![],
+        "s" => vec![("s", 1)],
+        "m" => vec![("m", 1)],
+        "kg" => vec![("kg", 1)],
+        "m/s" => vec![("m", 1), ("s", -1)],
+        "m/s2" => vec![("m", 1), ("s", -2)],
+        "rad/s" => vec![("s", -1)],
+        "rad/s2" => vec![("s", -2)],
+        "1/s" => vec![("s", -1)],
+        "1/s2" => vec![("s", -2)],
+        "Hz" => vec![("s", -1)],
+        "N" => vec![("kg", 1), ("m", 1), ("s", -2)],
+        "N.m" => vec![("kg", 1), ("m", 2), ("s", -2)],
+        "N/(m/s)" | "N.s/m" | "kg/s" => vec![("kg", 1), ("s", -1)],
+        "N/rad" => vec![("kg", 1), ("m", 1), ("s", -2)],
+        "J" => vec![("kg", 1), ("m", 2), ("s", -2)],
+        "W" => vec![("kg", 1), ("m", 2), ("s", -3)],
+        "m2" => vec![("m", 2)],
+        "kg.m2" => vec![("kg", 1), ("m", 2)],
+        "kg/m3" => vec![("kg", 1), ("m", -3)],
+        "m2/s2" => vec![("m", 2), ("s", -2)],
+        "m2/s3" => vec![("m", 2), ("s", -3)],
+        "V" => vec![("kg", 1), ("m", 2), ("s", -3), ("A", -1)],
+        "A" => vec![("A", 1)],
+        "Ohm" => vec![("kg", 1), ("m", 2), ("s", -3), ("A", -2)],
+        "s/m" => vec![("m", -1), ("s", 1)],
+        "m/(m/s)" => vec![("s", 1)],
+        "(m/s)/m" => vec![("s", -1)],
+        "s2/m2" | "1/(m/s)^2" => vec![("m", -2), ("s", 2)],
+        "1/N2" => vec![("kg", -2), ("m", -2), ("s", 4)],
+        "(m/s)/N" => vec![("kg", -1), ("s", 1)],
+        "m/s/N" => vec![("kg", -1), ("s", 1)],
+        _ => return None,
+    };
+    Some(u)
+}
+
+/// A 128-bit FNV-1a style hash formatted as a GUID.
+fn guid_of(text: &str) -> String {
+    let mut h1: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut h2: u64 = 0x6c62_272e_07bb_0142;
+    for &b in text.as_bytes() {
+        h1 ^= b as u64;
+        h1 = h1.wrapping_mul(0x0000_0100_0000_01B3);
+        h2 = h2.rotate_left(5) ^ (b as u64);
+        h2 = h2.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    let a = h1.to_be_bytes();
+    let b = h2.to_be_bytes();
+    let mut g = [0u8; 16];
+    g[..8].copy_from_slice(&a);
+    g[8..].copy_from_slice(&b);
+    // Mark it as a version-8 (custom) RFC 9562 UUID.
+    g[6] = (g[6] & 0x0f) | 0x80;
+    g[8] = (g[8] & 0x3f) | 0x80;
+    format!(
+        "{{{:02x}{:02x}{:02x}{:02x}-{:02x}{:02x}-{:02x}{:02x}-{:02x}{:02x}-{:02x}{:02x}{:02x}{:02x}{:02x}{:02x}}}",
+        g[0],
+        g[1],
+        g[2],
+        g[3],
+        g[4],
+        g[5],
+        g[6],
+        g[7],
+        g[8],
+        g[9],
+        g[10],
+        g[11],
+        g[12],
+        g[13],
+        g[14],
+        g[15]
+    )
+}
+
+struct Xml {
+    w: Writer<Vec<u8>>,
+}
+
+impl Xml {
+    fn open(&mut self, name: &str, attrs: &[(&str, String)], empty: bool) {
+        let mut e = BytesStart::new(name);
+        for (k, v) in attrs {
+            e.push_attribute((*k, v.as_str()));
+        }
+        let ev = if empty {
+            Event::Empty(e)
+        } else {
+            Event::Start(e)
+        };
+        self.w
+            .write_event(ev)
+            .expect("writing to a Vec cannot fail");
+    }
+    fn close(&mut self, name: &str) {
+        self.w
+            .write_event(Event::End(BytesEnd::new(name)))
+            .expect("writing to a Vec cannot fail");
+    }
+}
+
+/// The modelDescription.xml text and its GUID.
+pub fn model_description<M: Model>(t: &VarTable<M>) -> (String, String) {
+    let text = render::<M>(t, GUID_PLACEHOLDER);
+    let guid = guid_of(&text);
+    (text.replace(GUID_PLACEHOLDER, &guid), guid)
+}
+
+fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
+    let info = M::INFO;
+    let mut x = Xml {
+        w: Writer::new_with_indent(Vec::new(), b' ', 2),
+    };
+    x.w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .expect("vec");
+    x.open(
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "2.0".into()),
+            ("modelName", info.name.into()),
+            ("guid", guid.into()),
+            ("description", info.description.into()),
+            ("version", env!("CARGO_PKG_VERSION").into()),
+            ("generationTool", "fmi2-export (uav-ugv-landing)".into()),
+            ("variableNamingConvention", "flat".into()),
+            ("numberOfEventIndicators", "0".into()),
+        ],
+        false,
+    );
+    x.open(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.name.into()),
+            ("needsExecutionTool", "false".into()),
+            ("canHandleVariableCommunicationStepSize", "true".into()),
+            ("canInterpolateInputs", "false".into()),
+            ("maxOutputDerivativeOrder", "0".into()),
+            ("canRunAsynchronuously", "false".into()),
+            ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
+            ("canNotUseMemoryManagementFunctions", "true".into()),
+            ("canGetAndSetFMUstate", "true".into()),
+            ("canSerializeFMUstate", "true".into()),
+            ("providesDirectionalDerivative", "false".into()),
+        ],
+        true,
+    );
+
+    // Units actually used, sorted for a stable file.
+    let mut units = BTreeSet::new();
+    units.insert("s");
+    for v in &t.vars {
+        if let Kind::Real { unit, .. } = &v.kind {
+            units.insert(*unit);
+        }
+    }
+    x.open("UnitDefinitions", &[], false);
+    for u in &units {
+        match base_unit(u) {
+            Some(base) => {
+                x.open("Unit", &[("name", (*u).into())], false);
+                let attrs: Vec<(&str, String)> =
+                    base.iter().map(|(k, e)| (*k, e.to_string())).collect();
+                x.open("BaseUnit", &attrs, true);
+                x.close("Unit");
+            }
+            None => x.open("Unit", &[("name", (*u).into())], true),
+        }
+    }
+    x.close("UnitDefinitions");
+
+    x.open("LogCategories", &[], false);
+    for (name, desc) in LOG_CATEGORIES {
+        x.open(
+            "Category",
+            &[("name", name.into()), ("description", desc.into())],
+            true,
+        );
+    }
+    x.close("LogCategories");
+
+    x.open(
+        "DefaultExperiment",
+        &[
+            ("startTime", num(info.start_time)),
+            ("stopTime", num(info.stop_time)),
+            ("stepSize", num(info.step_size)),
+        ],
+        true,
+    );
+
+    x.open("ModelVariables", &[], false);
+    x.open(
+        "ScalarVariable",
+        &[
+            ("name", "time".into()),
+            ("valueReference", "0".into()),
+            ("description", "Simulation time".into()),
+            ("causality", "independent".into()),
+            ("variability", "continuous".into()),
+        ],
+        false,
+    );
+    x.open("Real", &[("unit", "s".into())], true);
+    x.close("ScalarVariable");
+    for (i, v) in t.vars.iter().enumerate() {
+        let mut attrs: Vec<(&str, String)> = vec![
+            ("name", v.name.into()),
+            ("valueReference", (i + 1).to_string()),
+            ("description", v.description.into()),
+            ("causality", v.causality.as_str().into()),
+            ("variability", v.variability.as_str().into()),
+        ];
+        if let Some(init) = v.initial {
+            attrs.push(("initial", init.as_str().into()));
+        }
+        x.open("ScalarVariable", &attrs, false);
+        match &v.kind {
+            Kind::Real {
+                start,
+                unit,
+                min,
+                max,
+                ..
+            } => {
+                let mut a: Vec<(&str, String)> = vec![("unit", (*unit).into())];
+                if let Some(m) = min {
+                    a.push(("min", num(*m)));
+                }
+                if let Some(m) = max {
+                    a.push(("max", num(*m)));
+                }
+                if let Some(s) = start {
+                    a.push(("start", num(*s)));
+                }
+                x.open("Real", &a, true);
+            }
+            Kind::Integer {
+                start, min, max, ..
+            } => {
+                let mut a: Vec<(&str, String)> = vec![];
+                if let Some(m) = min {
+                    a.push(("min", m.to_string()));
+                }
+                if let Some(m) = max {
+                    a.push(("max", m.to_string()));
+                }
+                if let Some(s) = start {
+                    a.push(("start", s.to_string()));
+                }
+                x.open("Integer", &a, true);
+            }
+            Kind::Boolean { start, .. } => {
+                let a: Vec<(&str, String)> = start
+                    .map(|s| vec![("start", s.to_string())])
+                    .unwrap_or_default();
+                x.open("Boolean", &a, true);
+            }
+            Kind::Str { start, .. } => {
+                let a: Vec<(&str, String)> = start
+                    .as_ref()
+                    .map(|s| vec![("start", s.clone())])
+                    .unwrap_or_default();
+                x.open("String", &a, true);
+            }
+        }
+        x.close("ScalarVariable");
+    }
+    x.close("ModelVariables");
+
+    // ModelStructure (section 2.2.8): every output, and as initial unknowns the outputs that are
+    // calculated or approx plus all calculated parameters. No `dependencies` attribute: "depends on all
+    // knowns", which is true of these models' outputs.
+    let index = |i: usize| (i + 2).to_string(); // 1-based, `time` is index 1
+    x.open("ModelStructure", &[], false);
+    let outputs: Vec<usize> = (0..t.vars.len())
+        .filter(|&i| t.vars[i].causality == Causality::Output)
+        .collect();
+    if !outputs.is_empty() {
+        x.open("Outputs", &[], false);
+        for &i in &outputs {
+            x.open("Unknown", &[("index", index(i))], true);
+        }
+        x.close("Outputs");
+    }
+    let initial_unknowns: Vec<usize> = (0..t.vars.len())
+        .filter(|&i| {
+            let v = &t.vars[i];
+            (v.causality == Causality::Output
+                && matches!(v.initial, Some(Initial::Calculated) | Some(Initial::Approx)))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .collect();
+    if !initial_unknowns.is_empty() {
+        x.open("InitialUnknowns", &[], false);
+        for &i in &initial_unknowns {
+            x.open("Unknown", &[("index", index(i))], true);
+        }
+        x.close("InitialUnknowns");
+    }
+    x.close("ModelStructure");
+    x.close("fmiModelDescription");
+    let mut s = String::from_utf8(x.w.into_inner()).expect("the writer only writes UTF-8");
+    s.push('\n');
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guid_is_stable_and_sensitive() {
+        let a = guid_of("abc");
+        assert_eq!(a, guid_of("abc"));
+        assert_ne!(a, guid_of("abd"));
+        assert_eq!(a.len(), 38);
+        assert!(a.starts_with('{') && a.ends_with('}'));
+    }
+
+    #[test]
+    fn numbers_round_trip() {
+        for x in [0.1, 1e-9, 20.0, -0.069, 1.0 / 3.0, 6.02e23] {
+            assert_eq!(num(x).parse::<f64>().unwrap(), x);
+        }
+    }
+}
