@@ -533,6 +533,7 @@ impl<M: Model> Instance<M> {
         let dt = h / n as f64;
         // Start from the importer's own time value so that its clock, not ours, defines the grid.
         let t0 = t;
+        self.model.begin_step(t0, h);
         for i in 0..n {
             let ts = t0 + dt * i as f64;
             match self.model.step(ts, dt) {
@@ -716,8 +717,13 @@ impl<M: Model> Instance<M> {
             if let Kind::Integer { min, max, .. } = &v.kind {
                 let (lo, hi) = (min.unwrap_or(i32::MIN), max.unwrap_or(i32::MAX));
                 if value < lo || value > hi {
+                    let what = if v.causality == Causality::Parameter {
+                        "parameter "
+                    } else {
+                        ""
+                    };
                     let msg = format!(
-                        "{F}: {} = {value} is outside its range [{lo}, {hi}]; {} keeps its value",
+                        "{F}: {what}{} = {value} is outside its range [{lo}, {hi}]; {} keeps its value",
                         v.name, v.name
                     );
                     return self.fail(Status::Error, &msg);

@@ -55,6 +55,12 @@ pub trait Model:
     /// Name, description and default experiment.
     const INFO: ModelInfo;
 
+    /// Whether any output depends directly on the inputs of the same instant. A model whose outputs
+    /// follow only from its state (a delay line, a plant integrated over the step) sets this to false,
+    /// and `ModelStructure/Outputs` then says `dependencies=""`, so that masters see no algebraic loop
+    /// through it.
+    const DIRECT_FEEDTHROUGH: bool = true;
+
     /// Declare every FMU variable once: name, causality, variability, start, unit, range, description,
     /// and how to read and write it. Value references follow declaration order (`time` is 0).
     fn variables(t: &mut VarTable<Self>);
@@ -66,6 +72,10 @@ pub trait Model:
     /// Largest internal step, s. Each communication step `h` is split into `ceil(h / max_step)` equal
     /// sub-steps. Event-driven models return `f64::INFINITY` (one call per communication step).
     fn max_step(&self) -> f64;
+
+    /// Called once at the start of every communication step `[t, t + h]`, before its sub-steps, with
+    /// the inputs of time `t` in place. Default: nothing to do.
+    fn begin_step(&mut self, _t: f64, _h: f64) {}
 
     /// Advance from `t` to `t + dt` with the inputs held constant.
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError>;

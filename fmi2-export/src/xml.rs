@@ -126,21 +126,22 @@ fn num(x: f64) -> String {
 /// Base units (SI exponents) of the unit names used by this project's models.
 fn base_unit(name: &str) -> Option<Vec<(&'static str, i32)>> {
     let u = match name {
-        "1" | "rad" => vec![],
+        "1" => vec![],
+        "rad" => vec![("rad", 1)],
         "s" => vec![("s", 1)],
         "m" => vec![("m", 1)],
         "kg" => vec![("kg", 1)],
         "m/s" => vec![("m", 1), ("s", -1)],
         "m/s2" => vec![("m", 1), ("s", -2)],
-        "rad/s" => vec![("s", -1)],
-        "rad/s2" => vec![("s", -2)],
+        "rad/s" => vec![("rad", 1), ("s", -1)],
+        "rad/s2" => vec![("rad", 1), ("s", -2)],
         "1/s" => vec![("s", -1)],
         "1/s2" => vec![("s", -2)],
         "Hz" => vec![("s", -1)],
         "N" => vec![("kg", 1), ("m", 1), ("s", -2)],
         "N.m" => vec![("kg", 1), ("m", 2), ("s", -2)],
         "N/(m/s)" | "N.s/m" | "kg/s" => vec![("kg", 1), ("s", -1)],
-        "N/rad" => vec![("kg", 1), ("m", 1), ("s", -2)],
+        "N/rad" => vec![("kg", 1), ("m", 1), ("s", -2), ("rad", -1)],
         "J" => vec![("kg", 1), ("m", 2), ("s", -2)],
         "W" => vec![("kg", 1), ("m", 2), ("s", -3)],
         "m2" => vec![("m", 2)],
@@ -397,8 +398,9 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
     x.close("ModelVariables");
 
     // ModelStructure (section 2.2.8): every output, and as initial unknowns the outputs that are
-    // calculated or approx plus all calculated parameters. No `dependencies` attribute: "depends on all
-    // knowns", which is true of these models' outputs.
+    // calculated or approx plus all calculated parameters. Outputs of a model without direct
+    // feedthrough depend on no input (`dependencies=""`); otherwise, and for the initial unknowns, the
+    // attribute is left out, which means "depends on all knowns" and is always true.
     let index = |i: usize| (i + 2).to_string(); // 1-based, `time` is index 1
     x.open("ModelStructure", &[], false);
     let outputs: Vec<usize> = (0..t.vars.len())
@@ -407,7 +409,19 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
     if !outputs.is_empty() {
         x.open("Outputs", &[], false);
         for &i in &outputs {
-            x.open("Unknown", &[("index", index(i))], true);
+            if M::DIRECT_FEEDTHROUGH {
+                x.open("Unknown", &[("index", index(i))], true);
+            } else {
+                x.open(
+                    "Unknown",
+                    &[
+                        ("index", index(i)),
+                        ("dependencies", String::new()),
+                        ("dependenciesKind", String::new()),
+                    ],
+                    true,
+                );
+            }
         }
         x.close("Outputs");
     }

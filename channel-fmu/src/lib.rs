@@ -1,0 +1,606 @@
+//! Channel FMU: one direction of the delayed, lossy radio link between the aircraft and the ground
+//! vehicle (domain reference 7.4; a landing uses two instances, aircraft -> ground and ground ->
+//! aircraft, with the delays T_f and T_b of paper eqs. 8, 9, 20, 21).
+//!
+//! Each `fmi2DoStep(t, h)` is one call of [`Model::step`] (`max_step` is infinite). In it the sender
+//! samples the inputs `in_*` (their values at `t`, held over the step) into a packet at every send
+//! instant t0 + k * `send_period` in [t, t + h), and the receiver takes every packet whose arrival time
+//! is at most t + h. The receiver holds the newest packet by send time; its lanes are `out_*`, its send
+//! time `t_sent` and its age `age` = t + h - `t_sent`. Resolution: arrival times are exact inside the
+//! model, but a packet becomes visible at the first communication point at or after its arrival and
+//! after its send time, i.e. at most one communication step late; `t_sent` and `age` are exact, so an
+//! extrapolation with `age` (eqs. 20, 21) is exact. See `README.md` for the full description.
+
+pub mod buffer;
+pub mod delay;
+pub mod lanes;
+pub mod link;
+pub mod loss;
+
+/// Tolerance for comparing two times, s: times within it are the same instant. Importers compute
+/// communication points as `t0 + n h` or by accumulating `t += h`, which differ in the last bits; the
+/// export layer compares communication points with the same tolerance.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
+use serde::{Deserialize, Serialize};
+
+use delay::{DelaySchedule, Jitter, JitterModel, N_BREAKPOINTS};
+use lanes::{LANES, N_LANES};
+use link::{Link, LinkConfig, MAX_CAPACITY};
+use loss::{Blackouts, LossModel, N_BLACKOUTS};
+
+/// Parameters (all fixed at initialization). Units in the variable table.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Send period, s.
+    pub send_period: f64,
+    /// Constant one-way delay before the first breakpoint, s.
+    pub delay: f64,
+    /// Breakpoints of the delay schedule (send time s, delay from then on s).
+    pub delay_step_time: [f64; N_BREAKPOINTS],
+    pub delay_after: [f64; N_BREAKPOINTS],
+    /// Bound of every nominal delay and of the jitter, s; sizes the buffer.
+    pub max_delay: f64,
+    /// Jitter half-width (uniform) or standard deviation (Gaussian), s.
+    pub jitter: f64,
+    /// 0 = uniform, 1 = Gaussian.
+    pub jitter_model: i32,
+    /// Bernoulli loss probability.
+    pub loss: f64,
+    /// 0 = Bernoulli, 1 = Gilbert-Elliott.
+    pub loss_model: i32,
+    pub p_gb: f64,
+    pub p_bg: f64,
+    pub loss_good: f64,
+    pub loss_bad: f64,
+    /// Blackout windows (start s, duration s).
+    pub blackout_start: [f64; N_BLACKOUTS],
+    pub blackout_duration: [f64; N_BLACKOUTS],
+    /// `link_up` needs an arrival within this time, s.
+    pub link_timeout: f64,
+    pub seed: i32,
+}
+
+/// Outputs, refreshed at every communication point.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    pub lanes: [f64; N_LANES],
+    pub t_sent: f64,
+    pub age: f64,
+    pub valid: bool,
+    pub link_up: bool,
+    pub delay_nominal: f64,
+    pub n_sent: i32,
+    pub n_delivered: i32,
+    pub n_lost: i32,
+    pub n_out_of_order: i32,
+    pub n_overflow: i32,
+    pub n_in_flight: i32,
+}
+
+/// The Channel FMU model.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Channel {
+    pub p: Params,
+    /// Sender lanes `in_*`.
+    pub u: [f64; N_LANES],
+    pub link: Link,
+    /// Start time of the experiment, s.
+    pub t0: f64,
+    pub y: Outputs,
+}
+
+/// Counter as an FMI Integer (saturates; 2^31 packets at 50 Hz would take 1.4 years).
+fn count(n: u64) -> i32 {
+    i32::try_from(n).unwrap_or(i32::MAX)
+}
+
+impl Channel {
+    /// Refuse a bad parameter set with a message that names the parameter.
+    fn validate(&self) -> Result<(), ModelError> {
+        let p = &self.p;
+        let fail = |msg: String| Err(ModelError::new(msg));
+        if p.send_period <= 0.0 {
+            return fail(format!(
+                "parameter send_period = {} s must be > 0",
+                p.send_period
+            ));
+        }
+        if p.max_delay < 0.0 {
+            return fail(format!(
+                "parameter max_delay = {} s must be >= 0",
+                p.max_delay
+            ));
+        }
+        let mut delays = vec![("delay", p.delay)];
+        for (name, d) in ["delay_after", "delay_after2", "delay_after3"]
+            .into_iter()
+            .zip(p.delay_after)
+        {
+            delays.push((name, d));
+        }
+        delays.push(("jitter", p.jitter));
+        for (name, d) in delays {
+            if d < 0.0 {
+                return fail(format!("parameter {name} = {d} s must be >= 0"));
+            }
+            if d > p.max_delay {
+                return fail(format!(
+                    "parameter {name} = {d} s exceeds max_delay = {} s (raise max_delay to allow it)",
+                    p.max_delay
+                ));
+            }
+        }
+        let names = ["delay_step_time", "delay_step_time2", "delay_step_time3"];
+        for i in 1..N_BREAKPOINTS {
+            if p.delay_step_time[i] < p.delay_step_time[i - 1] {
+                return fail(format!(
+                    "parameter {} = {} s must not be before {} = {} s",
+                    names[i],
+                    p.delay_step_time[i],
+                    names[i - 1],
+                    p.delay_step_time[i - 1]
+                ));
+            }
+        }
+        for (name, x) in [
+            ("loss", p.loss),
+            ("p_gb", p.p_gb),
+            ("p_bg", p.p_bg),
+            ("loss_good", p.loss_good),
+            ("loss_bad", p.loss_bad),
+        ] {
+            if !(0.0..=1.0).contains(&x) {
+                return fail(format!(
+                    "parameter {name} = {x} is a probability and must be in [0, 1]"
+                ));
+            }
+        }
+        if JitterModel::from_code(p.jitter_model).is_none() {
+            return fail(format!(
+                "parameter jitter_model = {} must be 0 (uniform) or 1 (Gaussian)",
+                p.jitter_model
+            ));
+        }
+        if !(0..=1).contains(&p.loss_model) {
+            return fail(format!(
+                "parameter loss_model = {} must be 0 (Bernoulli) or 1 (Gilbert-Elliott)",
+                p.loss_model
+            ));
+        }
+        for (name, d) in ["blackout_duration", "blackout_duration2"]
+            .into_iter()
+            .zip(p.blackout_duration)
+        {
+            if d < 0.0 {
+                return fail(format!("parameter {name} = {d} s must be >= 0"));
+            }
+        }
+        if p.link_timeout < 0.0 {
+            return fail(format!(
+                "parameter link_timeout = {} s must be >= 0",
+                p.link_timeout
+            ));
+        }
+        Ok(())
+    }
+
+    fn config(&self, start_time: f64) -> LinkConfig {
+        let p = &self.p;
+        let mut steps = [(0.0, 0.0); N_BREAKPOINTS];
+        for (i, s) in steps.iter_mut().enumerate() {
+            *s = (p.delay_step_time[i], p.delay_after[i]);
+        }
+        let mut windows = [(0.0, 0.0); N_BLACKOUTS];
+        for (i, w) in windows.iter_mut().enumerate() {
+            *w = (p.blackout_start[i], p.blackout_duration[i]);
+        }
+        LinkConfig {
+            t0: start_time,
+            send_period: p.send_period,
+            schedule: DelaySchedule {
+                delay: p.delay,
+                steps,
+            },
+            jitter: Jitter {
+                model: JitterModel::from_code(p.jitter_model).unwrap_or_default(),
+                amplitude: p.jitter,
+            },
+            loss: if p.loss_model == 1 {
+                LossModel::GilbertElliott {
+                    p_gb: p.p_gb,
+                    p_bg: p.p_bg,
+                    loss_good: p.loss_good,
+                    loss_bad: p.loss_bad,
+                }
+            } else {
+                LossModel::Bernoulli { loss: p.loss }
+            },
+            blackouts: Blackouts { windows },
+            link_timeout: p.link_timeout,
+            max_delay: p.max_delay,
+        }
+    }
+
+    /// Outputs at time `t_now` from the receiver's state.
+    fn refresh_outputs(&mut self, t_now: f64) {
+        let l = &self.link;
+        let y = &mut self.y;
+        match l.held {
+            Some(h) => {
+                y.lanes = h.lanes;
+                y.t_sent = h.t_sent;
+                y.valid = true;
+            }
+            None => {
+                // Before the first delivery: zero lanes, and the start time as send time, so that
+                // `age` is the time since the start (no information newer than that exists).
+                y.lanes = [0.0; N_LANES];
+                y.t_sent = self.t0;
+                y.valid = false;
+            }
+        }
+        y.age = t_now - y.t_sent;
+        y.link_up = l.link_up(t_now);
+        y.delay_nominal = l.cfg.schedule.at(t_now);
+        let c = l.counters;
+        y.n_sent = count(c.sent);
+        y.n_delivered = count(c.delivered);
+        y.n_lost = count(c.lost);
+        y.n_out_of_order = count(c.out_of_order);
+        y.n_overflow = count(c.overflow);
+        y.n_in_flight = count(l.in_flight_len() as u64);
+    }
+}
+
+impl Model for Channel {
+    // Outputs at t come from packets delivered by steps that ended at or before t: writing an input
+    // never changes an output of the same instant.
+    const DIRECT_FEEDTHROUGH: bool = false;
+    const INFO: ModelInfo = ModelInfo {
+        name: "Channel",
+        description: "One direction of a delayed, jittered, lossy radio link: timestamped packets of 16 \
+                      lanes, newest-by-send-time hold, age for extrapolation",
+        start_time: 0.0,
+        stop_time: 10.0,
+        step_size: 0.01,
+    };
+
+    fn variables(t: &mut VarTable<Self>) {
+        // Inputs, then outputs, then parameters: the lanes keep their value references when a
+        // parameter is added.
+        for (i, l) in LANES.iter().enumerate() {
+            t.real_input(
+                l.input,
+                l.in_description,
+                move |m| m.u[i],
+                move |m, v| m.u[i] = v,
+            )
+            .unit(l.unit)
+            .start(0.0);
+        }
+        for (i, l) in LANES.iter().enumerate() {
+            t.real_output(l.output, l.out_description, move |m| m.y.lanes[i])
+                .unit(l.unit)
+                .discrete();
+        }
+        t.real_output(
+            "t_sent",
+            "Send time of the held packet (the start time until the first delivery)",
+            |m| m.y.t_sent,
+        )
+        .unit("s")
+        .discrete();
+        t.real_output(
+            "age",
+            "Age of the held packet, current time minus t_sent: the exact staleness for extrapolation",
+            |m| m.y.age,
+        )
+        .unit("s");
+        t.boolean_output(
+            "valid",
+            "At least one packet has been delivered (otherwise the out_ lanes are 0)",
+            |m| m.y.valid,
+        );
+        t.boolean_output(
+            "link_up",
+            "A packet arrived within link_timeout and no blackout is active",
+            |m| m.y.link_up,
+        );
+        t.real_output(
+            "delay_nominal",
+            "Nominal one-way delay of a packet sent now (schedule, without jitter)",
+            |m| m.y.delay_nominal,
+        )
+        .unit("s")
+        .discrete();
+        t.integer_output("n_sent", "Packets sent", |m| m.y.n_sent);
+        t.integer_output(
+            "n_delivered",
+            "Packets delivered (arrived newer than the held packet)",
+            |m| m.y.n_delivered,
+        );
+        t.integer_output(
+            "n_lost",
+            "Packets lost (loss model or blackout, counted when sent)",
+            |m| m.y.n_lost,
+        );
+        t.integer_output(
+            "n_out_of_order",
+            "Packets dropped on arrival because a newer one was already held",
+            |m| m.y.n_out_of_order,
+        );
+        t.integer_output(
+            "n_overflow",
+            "Packets dropped because the fixed buffer was full (0 for a valid configuration)",
+            |m| m.y.n_overflow,
+        );
+        t.integer_output("n_in_flight", "Packets sent and not yet arrived", |m| {
+            m.y.n_in_flight
+        });
+
+        t.real_parameter(
+            "send_period",
+            "Send period of the sender (first packet at the start time)",
+            |m| m.p.send_period,
+            |m, v| m.p.send_period = v,
+        )
+        .unit("s")
+        .start(0.02)
+        .range(1e-6, 1e3);
+        t.real_parameter(
+            "delay",
+            "Constant one-way delay (until delay_step_time)",
+            |m| m.p.delay,
+            |m, v| m.p.delay = v,
+        )
+        .unit("s")
+        .start(0.0)
+        .min(0.0);
+        let steps: [(&'static str, &'static str, &'static str, &'static str); N_BREAKPOINTS] = [
+            (
+                "delay_step_time",
+                "Send time from which the delay is delay_after (1e9 = never)",
+                "delay_after",
+                "One-way delay of packets sent from delay_step_time on",
+            ),
+            (
+                "delay_step_time2",
+                "Send time from which the delay is delay_after2 (1e9 = never; >= delay_step_time)",
+                "delay_after2",
+                "One-way delay of packets sent from delay_step_time2 on",
+            ),
+            (
+                "delay_step_time3",
+                "Send time from which the delay is delay_after3 (1e9 = never; >= delay_step_time2)",
+                "delay_after3",
+                "One-way delay of packets sent from delay_step_time3 on",
+            ),
+        ];
+        for (i, (tn, td, dn, dd)) in steps.into_iter().enumerate() {
+            t.real_parameter(
+                tn,
+                td,
+                move |m| m.p.delay_step_time[i],
+                move |m, v| m.p.delay_step_time[i] = v,
+            )
+            .unit("s")
+            .start(1e9);
+            t.real_parameter(
+                dn,
+                dd,
+                move |m| m.p.delay_after[i],
+                move |m, v| m.p.delay_after[i] = v,
+            )
+            .unit("s")
+            .start(0.0)
+            .min(0.0);
+        }
+        t.real_parameter(
+            "max_delay",
+            "Bound of delay, delay_after* and jitter; sizes the packet buffer once at initialization",
+            |m| m.p.max_delay,
+            |m, v| m.p.max_delay = v,
+        )
+        .unit("s")
+        .start(10.0)
+        .min(0.0);
+        t.real_parameter(
+            "jitter",
+            "Delay jitter: half-width (jitter_model 0) or standard deviation (1); arrival never before send",
+            |m| m.p.jitter,
+            |m, v| m.p.jitter = v,
+        )
+        .unit("s")
+        .start(0.0)
+        .min(0.0);
+        t.integer_parameter(
+            "jitter_model",
+            "0 = uniform in [-jitter, +jitter], 1 = Gaussian with sigma = jitter (truncated at 4 sigma)",
+            |m| m.p.jitter_model,
+            |m, v| m.p.jitter_model = v,
+        )
+        .start_int(0)
+        .int_range(0, 1);
+        t.real_parameter(
+            "loss",
+            "Bernoulli packet-loss probability (loss_model 0)",
+            |m| m.p.loss,
+            |m, v| m.p.loss = v,
+        )
+        .unit("1")
+        .start(0.0)
+        .range(0.0, 1.0);
+        t.integer_parameter(
+            "loss_model",
+            "0 = Bernoulli (loss), 1 = Gilbert-Elliott (p_gb, p_bg, loss_good, loss_bad)",
+            |m| m.p.loss_model,
+            |m, v| m.p.loss_model = v,
+        )
+        .start_int(0)
+        .int_range(0, 1);
+        let ge: [(&'static str, &'static str, f64); 4] = [
+            (
+                "p_gb",
+                "Gilbert-Elliott: good -> bad transition probability per packet",
+                0.01,
+            ),
+            (
+                "p_bg",
+                "Gilbert-Elliott: bad -> good transition probability per packet (mean burst 1/p_bg)",
+                0.25,
+            ),
+            (
+                "loss_good",
+                "Gilbert-Elliott: loss probability in the good state",
+                0.0,
+            ),
+            (
+                "loss_bad",
+                "Gilbert-Elliott: loss probability in the bad state",
+                1.0,
+            ),
+        ];
+        for (i, (name, desc, start)) in ge.into_iter().enumerate() {
+            t.real_parameter(
+                name,
+                desc,
+                move |m| match i {
+                    0 => m.p.p_gb,
+                    1 => m.p.p_bg,
+                    2 => m.p.loss_good,
+                    _ => m.p.loss_bad,
+                },
+                move |m, v| match i {
+                    0 => m.p.p_gb = v,
+                    1 => m.p.p_bg = v,
+                    2 => m.p.loss_good = v,
+                    _ => m.p.loss_bad = v,
+                },
+            )
+            .unit("1")
+            .start(start)
+            .range(0.0, 1.0);
+        }
+        let windows: [(&'static str, &'static str, &'static str, &'static str); N_BLACKOUTS] = [
+            (
+                "blackout_start",
+                "Start of blackout window 1",
+                "blackout_duration",
+                "Duration of blackout window 1 (0 = none): packets in flight during it are lost",
+            ),
+            (
+                "blackout_start2",
+                "Start of blackout window 2",
+                "blackout_duration2",
+                "Duration of blackout window 2 (0 = none): packets in flight during it are lost",
+            ),
+        ];
+        for (i, (sn, sd, dn, dd)) in windows.into_iter().enumerate() {
+            t.real_parameter(
+                sn,
+                sd,
+                move |m| m.p.blackout_start[i],
+                move |m, v| m.p.blackout_start[i] = v,
+            )
+            .unit("s")
+            .start(0.0);
+            t.real_parameter(
+                dn,
+                dd,
+                move |m| m.p.blackout_duration[i],
+                move |m, v| m.p.blackout_duration[i] = v,
+            )
+            .unit("s")
+            .start(0.0)
+            .min(0.0);
+        }
+        t.real_parameter(
+            "link_timeout",
+            "link_up is false when no packet arrived for longer than this",
+            |m| m.p.link_timeout,
+            |m, v| m.p.link_timeout = v,
+        )
+        .unit("s")
+        .start(0.5)
+        .min(0.0);
+        t.integer_parameter(
+            "seed",
+            "Seed of the jitter and loss draws (same seed, same run)",
+            |m| m.p.seed,
+            |m, v| m.p.seed = v,
+        )
+        .start_int(1);
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.validate()?;
+        let cfg = self.config(start_time);
+        let capacity = cfg.capacity();
+        if capacity > MAX_CAPACITY as f64 {
+            return Err(ModelError::new(format!(
+                "parameters send_period = {} s and max_delay = {} s (jitter margin {} s) need {capacity} \
+                 buffer slots, more than {MAX_CAPACITY}: raise send_period or lower max_delay",
+                self.p.send_period,
+                self.p.max_delay,
+                cfg.jitter.margin()
+            )));
+        }
+        self.t0 = start_time;
+        self.link = Link::new(cfg, self.p.seed, capacity as usize);
+        self.refresh_outputs(start_time);
+        Ok(())
+    }
+
+    /// Event-driven: one call per communication step.
+    fn max_step(&self) -> f64 {
+        f64::INFINITY
+    }
+
+    fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
+        self.link.advance(t, dt, &self.u);
+        self.refresh_outputs(t + dt);
+        Ok(StepOutcome::Continue)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type Spoil = fn(&mut Channel);
+
+    fn start_model() -> Channel {
+        fmi2_export::Meta::<Channel>::new().start_model()
+    }
+
+    #[test]
+    fn initialize_itself_refuses_values_the_declared_ranges_would_stop() {
+        // The layer refuses these at set time; initialize checks them again (a model built another
+        // way, e.g. from a restored state, must not run with them).
+        let cases: [(&str, Spoil); 6] = [
+            ("send_period", |m| m.p.send_period = 0.0),
+            ("delay", |m| m.p.delay = -1.0),
+            ("loss", |m| m.p.loss = 1.5),
+            ("loss_model", |m| m.p.loss_model = 3),
+            ("blackout_duration2", |m| m.p.blackout_duration[1] = -0.1),
+            ("link_timeout", |m| m.p.link_timeout = -1.0),
+        ];
+        for (name, spoil) in cases {
+            let mut m = start_model();
+            spoil(&mut m);
+            let e = m.initialize(0.0).expect_err(name);
+            assert!(e.0.contains(&format!("parameter {name} = ")), "{name}: {e}");
+        }
+        let mut m = start_model();
+        assert_eq!(m.initialize(0.0), Ok(()));
+        assert_eq!(m.link.in_flight.capacity(), 500 + link::CAPACITY_SLACK);
+        assert!(!m.y.valid && m.y.t_sent == 0.0 && m.y.age == 0.0 && !m.y.link_up);
+    }
+}
+
+// The 34 fmi2* C functions of Channel.so.
+fmi2_export::export_fmu!(Channel);

@@ -1,0 +1,4 @@
+//! Packaging and description tool of the Channel FMU (`xml`, `guid`, `package`, `check`).
+fn main() {
+    fmi2_export::tool::main::<channel_fmu::Channel>()
+}
