@@ -1,0 +1,4 @@
+//! Packaging and description tool of the Ugv FMU (`xml`, `guid`, `package`, `check`).
+fn main() {
+    fmi2_export::tool::main::<ugv_fmu::Ugv>()
+}

@@ -1,0 +1,232 @@
+//! Parameters of the ground vehicle (car with roof landing platform), their defaults and the
+//! cross-parameter checks run at initialization.
+//!
+//! Sources: `domain-models.md` section 3.2 (road load, drive limits, PI speed gains), 3.3 (BMW 320i
+//! kinematic single-track geometry, CommonRoad vehicle 2; course controller; lateral-acceleration
+//! limit), 3.1 (platform 4 m x 5 m), section 6 (touchdown criteria). Numbers marked PROPOSAL there are
+//! engineering defaults: every one of them is a parameter.
+
+use serde::{Deserialize, Serialize};
+
+use crate::longitudinal;
+
+/// Standard gravity, m/s^2 (the value the reference uses for `C_rr m g`).
+pub const G: f64 = 9.81;
+
+/// All parameters. Field names follow the FMU variable names.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    // ---- initial state
+    /// Initial position along the runway, m.
+    pub x0: f64,
+    /// Initial lateral position (right of the runway axis), m.
+    pub y0: f64,
+    /// Initial ground speed, m/s. The car starts in steady state at this speed.
+    pub v_k0: f64,
+    /// Initial course (from the runway axis towards +y), rad.
+    pub chi0: f64,
+
+    // ---- longitudinal plant (ref 3.2)
+    /// Mass of car plus platform, kg.
+    pub m_g: f64,
+    /// Drag area C_d A_f (car about 0.65 plus platform and rack about 0.5), m^2.
+    pub cd_a: f64,
+    /// Rolling-resistance coefficient, 1.
+    pub c_rr: f64,
+    /// Air density, kg/m^3.
+    pub rho: f64,
+    /// Maximum drive power at the wheels, W.
+    pub p_max: f64,
+    /// Tyre-road friction coefficient, 1.
+    pub mu: f64,
+    /// Share of the weight on the driven axle (BMW 320i: rear-wheel drive, about half), 1.
+    pub k_drive: f64,
+    /// Braking deceleration limit, m/s^2.
+    pub a_brake: f64,
+    /// Powertrain / brake first-order lag, s.
+    pub tau_drive: f64,
+
+    // ---- speed controller (ref 3.2; design time constants, see speed_control.rs)
+    /// Closed-loop time constant of the speed response to the command, s.
+    pub tau_v: f64,
+    /// Time constant of the integral (disturbance-rejection) pole, s.
+    pub tau_vi: f64,
+    /// Back-calculation anti-windup tracking time constant, s.
+    pub t_t_v: f64,
+
+    // ---- lateral plant (ref 3.3, BMW 320i = CommonRoad vehicle 2)
+    /// Wheelbase l_wb, m.
+    pub l_wb: f64,
+    /// Distance from the centre of gravity to the rear axle l_r, m.
+    pub l_r: f64,
+    /// Steering-angle limit, rad.
+    pub delta_max: f64,
+    /// Steering-rate limit, rad/s.
+    pub delta_dot_max: f64,
+
+    // ---- course controller (ref 3.3)
+    /// Course gain K_chi (commanded course rate per course error), 1/s; tau_chi = 1/K_chi.
+    pub k_chi: f64,
+    /// Lateral-acceleration limit of the course controller, m/s^2.
+    pub a_y_max: f64,
+
+    // ---- platform and touchdown (ref 3.1, 6)
+    /// Height of the platform surface above the road, m.
+    pub platform_height: f64,
+    /// Half-length of the platform footprint (along the car), m.
+    pub platform_half_length: f64,
+    /// Half-width of the platform footprint (across the car), m.
+    pub platform_half_width: f64,
+    /// Landing criterion |dx_td| <= dx_td_max, m.
+    pub dx_td_max: f64,
+    /// Landing criterion |dy_td| <= dy_td_max, m.
+    pub dy_td_max: f64,
+    /// Landing criterion: relative sink speed dvz_td <= dvz_td_max, m/s.
+    pub dvz_td_max: f64,
+    /// Crash: relative sink speed dvz_td > dvz_crash, m/s.
+    pub dvz_crash: f64,
+    /// Landing criterion: relative horizontal speed dvxy_td <= dvxy_td_max, m/s.
+    pub dvxy_td_max: f64,
+
+    // ---- numerics
+    /// Largest internal integration step, s.
+    pub dt_internal: f64,
+}
+
+impl Default for Params {
+    /// The documented defaults (the variable table applies the same values as start values).
+    fn default() -> Self {
+        Params {
+            x0: 0.0,
+            y0: 0.0,
+            v_k0: 20.0,
+            chi0: 0.0,
+            m_g: 1650.0,
+            cd_a: 1.2,
+            c_rr: 0.012,
+            rho: 1.225,
+            p_max: 100e3,
+            mu: 1.0,
+            k_drive: 0.5,
+            a_brake: 6.0,
+            tau_drive: 0.3,
+            tau_v: 2.0,
+            tau_vi: 10.0,
+            t_t_v: 10.0,
+            l_wb: 2.578,
+            l_r: 1.422,
+            delta_max: 1.066,
+            delta_dot_max: 0.4,
+            k_chi: 1.0,
+            a_y_max: 4.0,
+            platform_height: 1.75,
+            platform_half_length: 2.0,
+            platform_half_width: 2.5,
+            dx_td_max: 1.5,
+            dy_td_max: 2.0,
+            dvz_td_max: 0.5,
+            dvz_crash: 1.0,
+            dvxy_td_max: 1.0,
+            dt_internal: 1e-3,
+        }
+    }
+}
+
+impl Params {
+    /// Cross-parameter checks (single-parameter ranges are enforced by the layer when a value is set;
+    /// the positivity of every divisor is re-checked here so that the model never divides by zero even
+    /// if it is driven without the layer). The error names the offending parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("m_g", self.m_g),
+            ("rho", self.rho),
+            ("P_max", self.p_max),
+            ("mu", self.mu),
+            ("k_drive", self.k_drive),
+            ("a_brake", self.a_brake),
+            ("tau_drive", self.tau_drive),
+            ("tau_v", self.tau_v),
+            ("tau_vi", self.tau_vi),
+            ("T_t_v", self.t_t_v),
+            ("l_wb", self.l_wb),
+            ("delta_max", self.delta_max),
+            ("delta_dot_max", self.delta_dot_max),
+            ("a_y_max", self.a_y_max),
+            ("platform_half_length", self.platform_half_length),
+            ("platform_half_width", self.platform_half_width),
+            ("dt_internal", self.dt_internal),
+        ];
+        for (name, v) in positive {
+            if !v.is_finite() || v <= 0.0 {
+                return Err(format!("parameter {name} = {v} must be > 0 and finite"));
+            }
+        }
+        let non_negative = [
+            ("CdA", self.cd_a),
+            ("C_rr", self.c_rr),
+            ("l_r", self.l_r),
+            ("K_chi", self.k_chi),
+            ("platform_height", self.platform_height),
+            ("dx_td_max", self.dx_td_max),
+            ("dy_td_max", self.dy_td_max),
+            ("dvz_td_max", self.dvz_td_max),
+            ("dvz_crash", self.dvz_crash),
+            ("dvxy_td_max", self.dvxy_td_max),
+            ("V_k0", self.v_k0),
+        ];
+        for (name, v) in non_negative {
+            if !v.is_finite() || v < 0.0 {
+                return Err(format!("parameter {name} = {v} must be >= 0 and finite"));
+            }
+        }
+        for (name, v) in [("x0", self.x0), ("y0", self.y0), ("chi0", self.chi0)] {
+            if !v.is_finite() {
+                return Err(format!("parameter {name} = {v} must be finite"));
+            }
+        }
+        // The centre of gravity lies between the axles.
+        if self.l_r >= self.l_wb {
+            return Err(format!(
+                "parameter l_r = {} m must be smaller than the wheelbase l_wb = {} m",
+                self.l_r, self.l_wb
+            ));
+        }
+        // The brakes cannot decelerate harder than the tyres allow.
+        if self.a_brake > self.mu * G {
+            return Err(format!(
+                "parameter a_brake = {} m/s2 exceeds the friction limit mu g = {} m/s2",
+                self.a_brake,
+                self.mu * G
+            ));
+        }
+        // The landing window lies inside the footprint (section 6: footprint half-size minus margin).
+        if self.dx_td_max > self.platform_half_length {
+            return Err(format!(
+                "parameter dx_td_max = {} m must not exceed platform_half_length = {} m",
+                self.dx_td_max, self.platform_half_length
+            ));
+        }
+        if self.dy_td_max > self.platform_half_width {
+            return Err(format!(
+                "parameter dy_td_max = {} m must not exceed platform_half_width = {} m",
+                self.dy_td_max, self.platform_half_width
+            ));
+        }
+        if self.dvz_td_max > self.dvz_crash {
+            return Err(format!(
+                "parameter dvz_td_max = {} m/s must not exceed dvz_crash = {} m/s",
+                self.dvz_td_max, self.dvz_crash
+            ));
+        }
+        // The car must be able to hold its initial speed (the start is a steady state).
+        let load = longitudinal::road_load(self, self.v_k0);
+        let drive = longitudinal::f_drive_max(self, self.v_k0);
+        if load > drive {
+            return Err(format!(
+                "parameter V_k0 = {} m/s cannot be held: road load {:.0} N exceeds the drive limit {:.0} N (P_max, traction)",
+                self.v_k0, load, drive
+            ));
+        }
+        Ok(())
+    }
+}
