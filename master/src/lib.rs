@@ -1,0 +1,52 @@
+//! `landing-master`: a fixed-step co-simulation master for SSP 1.0 systems of FMI 2.0
+//! Co-Simulation FMUs, written for the cooperative UAV/UGV landing of this workspace but generic.
+//!
+//! ```no_run
+//! use landing_master::{Options, Simulation, System};
+//! let system = System::load("fmus/Landing.ssp")?;
+//! let mut sim = Simulation::new(&system, Options {
+//!     stop_when: vec!["ugv.landed".into()],
+//!     record: vec!["ugv.dx".into()],
+//!     ..Options::default()
+//! })?;
+//! let summary = sim.run()?;
+//! println!("{summary}");
+//! let dx = sim.series().column("ugv.dx");
+//! # Ok::<(), landing_master::Error>(())
+//! ```
+//!
+//! The semantics (initialization, Gauss-Seidel order, Jacobi lag, time labelling of rows) are
+//! described in [`engine`], [`order`] and [`record`], and in the crate's README.
+
+pub mod condition;
+pub mod domain;
+pub mod engine;
+pub mod error;
+mod exchange;
+pub mod landing;
+pub mod order;
+pub mod record;
+pub mod scenario;
+pub mod source;
+pub mod ssp;
+pub mod summary;
+pub mod system;
+pub mod value;
+mod xml;
+
+pub use domain::{DomainObserver, DomainReport, ReportValue};
+pub use engine::{Algorithm, Options, Simulation};
+pub use error::{Error, ErrorKind, Result};
+pub use record::Series;
+pub use summary::{StopReason, Summary};
+pub use system::System;
+pub use value::{Value, VarType};
+
+/// Load a system and run it once: the summary and the recorded series.
+pub fn run(path: impl AsRef<std::path::Path>, options: Options) -> Result<(Summary, Series)> {
+    let system = System::load(path)?;
+    let mut sim = Simulation::new(&system, options)?;
+    let summary = sim.run()?;
+    let series = sim.take_series();
+    Ok((summary, series))
+}

@@ -1,0 +1,207 @@
+//! The end-of-run summary: a generic part (stop reason, steps, wall time, speed) and the domain
+//! reports. Printed by the CLI and written as JSON with `--summary-json`.
+
+use std::fmt;
+use std::path::PathBuf;
+
+use crate::domain::DomainReport;
+use crate::engine::Algorithm;
+
+/// Why the run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StopReason {
+    /// The stop time was reached.
+    StopTime,
+    /// One or more `--stop-when` conditions held after a step.
+    Condition,
+}
+
+/// A stop condition that fired.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fired {
+    pub condition: String,
+    pub time: f64,
+    pub step: u64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    pub system: String,
+    pub algorithm: Algorithm,
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+    /// Simulation time at the end of the run, s.
+    pub end_time: f64,
+    pub steps: u64,
+    pub stop_reason: StopReason,
+    pub fired: Vec<Fired>,
+    pub events_applied: usize,
+    /// Wall time of instantiation and initialization, s.
+    pub init_wall_time: f64,
+    /// Wall time of the stepping loop (with recording), s.
+    pub wall_time: f64,
+    /// Communication steps per wall-clock second.
+    pub steps_per_second: f64,
+    /// Simulated time per wall-clock time.
+    pub real_time_factor: f64,
+    pub rows_written: usize,
+    pub output_file: Option<PathBuf>,
+    pub domain: Vec<DomainReport>,
+}
+
+/// Compact number formatting for people (`42.37`, `1.2e-9`, `7964`).
+pub fn fmt_g(x: f64) -> String {
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    if x == 0.0 {
+        return "0".to_string();
+    }
+    let a = x.abs();
+    if (1e-4..1e7).contains(&a) {
+        // About six significant digits.
+        let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        s.to_string()
+    } else {
+        format!("{x:.4e}")
+    }
+}
+
+fn num(x: f64) -> serde_json::Value {
+    serde_json::Number::from_f64(x)
+        .map(serde_json::Value::Number)
+        .unwrap_or(serde_json::Value::Null)
+}
+
+impl Summary {
+    /// A domain value by report name and key.
+    pub fn domain_value(&self, report: &str, key: &str) -> Option<&crate::domain::ReportValue> {
+        self.domain
+            .iter()
+            .find(|r| r.name == report)
+            .and_then(|r| r.get(key))
+    }
+
+    /// Machine-readable form (`--summary-json`).
+    pub fn to_json(&self) -> serde_json::Value {
+        let mut domain = serde_json::Map::new();
+        for r in &self.domain {
+            let mut m = serde_json::Map::new();
+            for e in &r.entries {
+                m.insert(e.key.clone(), e.value.to_json());
+            }
+            domain.insert(r.name.clone(), serde_json::Value::Object(m));
+        }
+        serde_json::json!({
+            "system": self.system,
+            "algorithm": self.algorithm.as_str(),
+            "start_time": num(self.start_time),
+            "stop_time": num(self.stop_time),
+            "step_size": num(self.step_size),
+            "end_time": num(self.end_time),
+            "steps": self.steps,
+            "stop_reason": match self.stop_reason {
+                StopReason::StopTime => "stop_time",
+                StopReason::Condition => "condition",
+            },
+            "fired": self.fired.iter().map(|f| serde_json::json!({
+                "condition": f.condition, "time": num(f.time), "step": f.step
+            })).collect::<Vec<_>>(),
+            "events_applied": self.events_applied,
+            "init_wall_time_s": num(self.init_wall_time),
+            "wall_time_s": num(self.wall_time),
+            "steps_per_s": num(self.steps_per_second),
+            "real_time_factor": num(self.real_time_factor),
+            "rows_written": self.rows_written,
+            "output_file": self.output_file.as_ref().map(|p| p.display().to_string()),
+            "domain": domain,
+        })
+    }
+}
+
+impl fmt::Display for Summary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "system            {}", self.system)?;
+        writeln!(
+            f,
+            "algorithm         {}, step {} s, t = {} .. {} s",
+            self.algorithm.as_str(),
+            fmt_g(self.step_size),
+            fmt_g(self.start_time),
+            fmt_g(self.stop_time)
+        )?;
+        match self.stop_reason {
+            StopReason::StopTime => writeln!(
+                f,
+                "stop reason       stop time {} s reached",
+                fmt_g(self.end_time)
+            )?,
+            StopReason::Condition => {
+                for c in &self.fired {
+                    writeln!(
+                        f,
+                        "stop reason       '{}' at t = {} s (step {})",
+                        c.condition,
+                        fmt_g(c.time),
+                        c.step
+                    )?;
+                }
+            }
+        }
+        writeln!(f, "steps             {}", self.steps)?;
+        if self.events_applied > 0 {
+            writeln!(f, "scenario events   {}", self.events_applied)?;
+        }
+        writeln!(
+            f,
+            "wall time         {} s (initialization {} s)",
+            fmt_g(self.wall_time),
+            fmt_g(self.init_wall_time)
+        )?;
+        writeln!(
+            f,
+            "steps/s           {}",
+            fmt_g(self.steps_per_second.round())
+        )?;
+        writeln!(f, "real-time factor  {}", fmt_g(self.real_time_factor))?;
+        if let Some(p) = &self.output_file {
+            writeln!(
+                f,
+                "output            {} ({} rows)",
+                p.display(),
+                self.rows_written
+            )?;
+        }
+        for r in &self.domain {
+            writeln!(f, "{}:", r.name)?;
+            for e in &r.entries {
+                let unit = if e.unit.is_empty() || e.unit == "1" {
+                    String::new()
+                } else {
+                    format!(" {}", e.unit)
+                };
+                writeln!(f, "  {:<22} {}{}   ({})", e.key, e.value, unit, e.source)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fmt_g_is_compact() {
+        assert_eq!(fmt_g(42.37), "42.37");
+        assert_eq!(fmt_g(0.0), "0");
+        assert_eq!(fmt_g(7964.0), "7964");
+        assert_eq!(fmt_g(1.2e-9), "1.2000e-9");
+        assert_eq!(fmt_g(-0.5), "-0.5");
+        assert_eq!(fmt_g(911.078717), "911.079");
+        assert_eq!(fmt_g(0.000553), "0.000553");
+    }
+}

@@ -1,0 +1,746 @@
+//! A loaded system: the SSD checked against the FMUs' model descriptions. [`System::load`] reads
+//! the SSD, imports every FMU once per distinct source (with the `fmi` crate), resolves every
+//! connection and parameter binding to value references, and refuses anything that would make the
+//! run wrong (unknown names, type mismatches, an input driven twice, a connection the wrong way
+//! round). A `System` can run many [`crate::Simulation`]s (parameter sweeps load it once).
+
+use std::collections::HashMap;
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::schema::fmi2 as schema;
+use fmi::traits::FmiImport;
+
+use crate::error::{Error, Result};
+use crate::source::Container;
+use crate::ssp::{self, ParameterSet};
+use crate::value::{Value, VarType};
+
+/// Causality of an FMI 2.0 variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+/// Variability of an FMI 2.0 variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// The effective `initial` attribute (FMI 2.0 default applied when the attribute is absent).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+    /// Not allowed for this causality (inputs, the independent variable).
+    None,
+}
+
+/// One variable of a model description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VarInfo {
+    pub name: String,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    pub description: String,
+}
+
+impl VarInfo {
+    /// May it be set before `fmi2EnterInitializationMode` (instantiated state)? FMI 2.0: variables
+    /// with variability != constant and initial exact or approx; and inputs, which FMPy, fmusim and
+    /// libcosim set there too (reference fmi2-conformance.md 2.5).
+    pub fn settable_at_start(&self) -> bool {
+        self.variability != Variability::Constant
+            && (self.causality == Causality::Input
+                || matches!(self.initial, Initial::Exact | Initial::Approx))
+    }
+
+    /// May it be set between steps? FMI 2.0: inputs and tunable parameters.
+    pub fn settable_while_running(&self) -> bool {
+        self.causality == Causality::Input
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+
+    /// "a parameter (fixed)", "an output": for messages ("x is an output").
+    pub fn kind(&self) -> String {
+        match self.causality {
+            Causality::Parameter => format!("a parameter ({})", self.variability.as_str()),
+            Causality::CalculatedParameter => {
+                format!("a calculatedParameter ({})", self.variability.as_str())
+            }
+            Causality::Input => "an input".to_string(),
+            Causality::Output => "an output".to_string(),
+            Causality::Local => "a local variable".to_string(),
+            Causality::Independent => "the independent variable".to_string(),
+        }
+    }
+}
+
+/// One imported FMU (shared by every component with the same source).
+pub struct Model {
+    /// `source` as written in the SSD.
+    pub source: String,
+    /// Where it was read from, for messages.
+    pub label: String,
+    pub model_name: String,
+    pub guid: String,
+    pub vars: Vec<VarInfo>,
+    by_name: HashMap<String, usize>,
+    /// DefaultExperiment stepSize of the FMU, s.
+    pub default_step: Option<f64>,
+    pub can_handle_variable_step: bool,
+    pub(crate) import: Fmi2Import,
+}
+
+impl std::fmt::Debug for Model {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Model")
+            .field("source", &self.source)
+            .field("model_name", &self.model_name)
+            .field("vars", &self.vars.len())
+            .finish()
+    }
+}
+
+impl Model {
+    pub fn var(&self, name: &str) -> Option<usize> {
+        self.by_name.get(name).copied()
+    }
+}
+
+/// A component (FMU instance) of the system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Component {
+    pub name: String,
+    /// Index into [`System::models`].
+    pub model: usize,
+    /// Line of the `ssd:Component` in the SSD.
+    pub line: usize,
+}
+
+/// A variable of a component.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct VarRef {
+    pub comp: usize,
+    pub var: usize,
+}
+
+/// A checked connection from an output to an input.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connection {
+    pub from: VarRef,
+    pub to: VarRef,
+    pub ty: VarType,
+    /// `ssc:LinearTransformation` (factor, offset): input = factor * output + offset.
+    pub linear: Option<(f64, f64)>,
+    pub line: usize,
+}
+
+/// A value to set before initialization, with where it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Assignment {
+    pub target: VarRef,
+    pub value: Value,
+    pub origin: String,
+}
+
+/// A loaded, checked system.
+#[derive(Debug)]
+pub struct System {
+    /// The path given to [`System::load`].
+    pub path: PathBuf,
+    /// How the SSD is named in messages.
+    pub ssd_label: String,
+    pub name: String,
+    pub models: Vec<Model>,
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    /// Parameter bindings of the SSD, in the order they apply (component bindings in document
+    /// order, then system bindings); a later value for the same variable wins.
+    pub parameters: Vec<Assignment>,
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    /// libcosim `osp:FixedStepAlgorithm baseStepSize`, s.
+    pub base_step_size: Option<f64>,
+    /// Things that do not stop the run but that the user should know (printed by the CLI).
+    pub warnings: Vec<String>,
+}
+
+fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != *cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// " (did you mean 'x'?)" for the closest candidate, if it is close.
+fn suggestion<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> String {
+    let best = candidates
+        .map(|c| (levenshtein(name, c), c))
+        .min_by_key(|(d, _)| *d);
+    match best {
+        Some((d, c)) if d <= 2.max(name.len() / 4) => format!(" (did you mean '{c}'?)"),
+        _ => String::new(),
+    }
+}
+
+fn convert_var(sv: &schema::ScalarVariable) -> Option<VarInfo> {
+    let ty = match &sv.elem {
+        schema::ScalarVariableElement::Real(_) => VarType::Real,
+        schema::ScalarVariableElement::Integer(_) => VarType::Integer,
+        schema::ScalarVariableElement::Boolean(_) => VarType::Boolean,
+        schema::ScalarVariableElement::String => VarType::String,
+        schema::ScalarVariableElement::Enumeration => return None,
+    };
+    let causality = match sv.causality {
+        schema::Causality::Parameter => Causality::Parameter,
+        schema::Causality::CalculatedParameter => Causality::CalculatedParameter,
+        schema::Causality::Input => Causality::Input,
+        schema::Causality::Output => Causality::Output,
+        schema::Causality::Local => Causality::Local,
+        schema::Causality::Independent => Causality::Independent,
+    };
+    let variability = match sv.variability.unwrap_or_default() {
+        schema::Variability::Constant => Variability::Constant,
+        schema::Variability::Fixed => Variability::Fixed,
+        schema::Variability::Tunable => Variability::Tunable,
+        schema::Variability::Discrete => Variability::Discrete,
+        schema::Variability::Continuous => Variability::Continuous,
+    };
+    // FMI 2.0 table of defaults for `initial`.
+    let initial = match &sv.initial {
+        Some(schema::Initial::Exact) => Initial::Exact,
+        Some(schema::Initial::Approx) => Initial::Approx,
+        Some(schema::Initial::Calculated) => Initial::Calculated,
+        None => match (causality, variability) {
+            (Causality::Input | Causality::Independent, _) => Initial::None,
+            (Causality::Parameter, _) => Initial::Exact,
+            (_, Variability::Constant) => Initial::Exact,
+            _ => Initial::Calculated,
+        },
+    };
+    Some(VarInfo {
+        name: sv.name.clone(),
+        vr: sv.value_reference,
+        ty,
+        causality,
+        variability,
+        initial,
+        description: sv.description.clone().unwrap_or_default(),
+    })
+}
+
+fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
+    let import: Fmi2Import = fmi::import::new(Cursor::new(bytes))
+        .map_err(|e| Error::fmu(format!("cannot import the FMU {label}: {e}")))?;
+    let md = import.model_description();
+    let Some(cs) = md.co_simulation.as_ref() else {
+        return Err(Error::fmu(format!(
+            "the FMU {label} has no CoSimulation interface (landing-master runs FMI 2.0 CS FMUs)"
+        )));
+    };
+    let can_handle_variable_step = cs.can_handle_variable_communication_step_size == Some(true);
+    let mut vars = Vec::new();
+    let mut by_name = HashMap::new();
+    for sv in &md.model_variables.variables {
+        if let Some(v) = convert_var(sv) {
+            by_name.insert(v.name.clone(), vars.len());
+            vars.push(v);
+        }
+    }
+    Ok(Model {
+        source: source.to_string(),
+        label,
+        model_name: md.model_name.clone(),
+        guid: md.guid.clone(),
+        vars,
+        by_name,
+        default_step: md.default_experiment.as_ref().and_then(|d| d.step_size),
+        can_handle_variable_step,
+        import,
+    })
+}
+
+impl System {
+    /// Load a system: a `.ssp` zip, a folder containing `SystemStructure.ssd`, or an `.ssd` file.
+    pub fn load(path: impl AsRef<Path>) -> Result<System> {
+        let path = path.as_ref();
+        let mut container = Container::open(path)?;
+        let ssd_label = container.ssd_label();
+        let text = container.read_ssd()?;
+        let ssd = ssp::parse_ssd(&text, &ssd_label)?;
+        let mut warnings = Vec::new();
+
+        // Components and their FMUs (one import per distinct source).
+        let mut models: Vec<Model> = Vec::new();
+        let mut model_of_source: HashMap<String, usize> = HashMap::new();
+        let mut components: Vec<Component> = Vec::new();
+        for c in &ssd.components {
+            if c.name.is_empty() || c.name.contains('.') {
+                return Err(Error::system(format!(
+                    "{ssd_label} line {}: component name '{}' must be non-empty and must not contain \
+                     '.' (names are written instance.variable)",
+                    c.line, c.name
+                )));
+            }
+            if components.iter().any(|x| x.name == c.name) {
+                return Err(Error::system(format!(
+                    "{ssd_label} line {}: a second component named '{}'",
+                    c.line, c.name
+                )));
+            }
+            let key = crate::source::normalize(&c.source).unwrap_or_else(|| c.source.clone());
+            let model = match model_of_source.get(&key) {
+                Some(&m) => m,
+                None => {
+                    let (label, bytes) = container.read(&c.source).map_err(|e| {
+                        e.context(format!(
+                            "{ssd_label} line {}: the FMU of component '{}' (source=\"{}\")",
+                            c.line, c.name, c.source
+                        ))
+                    })?;
+                    let m = import_model(&c.source, label, bytes).map_err(|e| {
+                        e.context(format!(
+                            "{ssd_label} line {}: component '{}'",
+                            c.line, c.name
+                        ))
+                    })?;
+                    models.push(m);
+                    model_of_source.insert(key, models.len() - 1);
+                    models.len() - 1
+                }
+            };
+            if let Some(h) = c.step_size_hint {
+                warnings.push(format!(
+                    "component '{}': osp:StepSizeHint {h} s is ignored; every FMU runs at the base step",
+                    c.name
+                ));
+            }
+            components.push(Component {
+                name: c.name.clone(),
+                model,
+                line: c.line,
+            });
+        }
+
+        let mut sys = System {
+            path: path.to_path_buf(),
+            ssd_label: ssd_label.clone(),
+            name: if ssd.name.is_empty() {
+                ssd.system_name.clone()
+            } else {
+                ssd.name.clone()
+            },
+            models,
+            components,
+            connections: Vec::new(),
+            parameters: Vec::new(),
+            start_time: ssd.start_time,
+            stop_time: ssd.stop_time,
+            base_step_size: ssd.base_step_size,
+            warnings,
+        };
+
+        // Declared connectors must exist in the FMU and agree with it.
+        for (ci, c) in ssd.components.iter().enumerate() {
+            for k in &c.connectors {
+                let at = format!("{ssd_label} line {}", k.line);
+                let r = sys.resolve_in(ci, &k.name, &at)?;
+                let v = sys.var(r);
+                let kind_ok = match k.kind.as_str() {
+                    "input" => v.causality == Causality::Input,
+                    "output" => v.causality == Causality::Output,
+                    "inout" => matches!(v.causality, Causality::Input | Causality::Output),
+                    "parameter" => v.causality == Causality::Parameter,
+                    "calculatedParameter" => v.causality == Causality::CalculatedParameter,
+                    _ => {
+                        return Err(Error::system(format!(
+                            "{at}: connector {}.{} has an unknown kind '{}'",
+                            c.name, k.name, k.kind
+                        )));
+                    }
+                };
+                if !kind_ok {
+                    return Err(Error::system(format!(
+                        "{at}: connector {}.{} is declared kind=\"{}\", but the FMU variable is {}",
+                        c.name,
+                        k.name,
+                        k.kind,
+                        v.kind()
+                    )));
+                }
+                match &k.ty {
+                    Some(Ok(t)) if *t != v.ty => {
+                        return Err(Error::system(format!(
+                            "{at}: type mismatch: connector {}.{} is declared {t}, but the FMU variable is {}",
+                            c.name, k.name, v.ty
+                        )));
+                    }
+                    _ => {}
+                }
+            }
+        }
+
+        // Connections.
+        let mut driven: HashMap<VarRef, usize> = HashMap::new();
+        for c in &ssd.connections {
+            let at = format!("{ssd_label} line {}", c.line);
+            let label = format!(
+                "connection {}.{} -> {}.{}",
+                c.start_element, c.start_connector, c.end_element, c.end_connector
+            );
+            let ctx = format!("{at}: {label}");
+            let from = sys
+                .resolve_parts(&c.start_element, &c.start_connector)
+                .map_err(|e| e.context(&ctx))?;
+            let to = sys
+                .resolve_parts(&c.end_element, &c.end_connector)
+                .map_err(|e| e.context(&ctx))?;
+            let (fv, tv) = (sys.var(from).clone(), sys.var(to).clone());
+            if fv.causality != Causality::Output {
+                return Err(Error::system(format!(
+                    "{ctx}: the start {}.{} is {}; a connection goes from an output to an input",
+                    c.start_element,
+                    c.start_connector,
+                    fv.kind()
+                )));
+            }
+            if tv.causality != Causality::Input {
+                return Err(Error::system(format!(
+                    "{ctx}: the end {}.{} is {}; a connection goes from an output to an input",
+                    c.end_element,
+                    c.end_connector,
+                    tv.kind()
+                )));
+            }
+            if fv.ty != tv.ty {
+                return Err(Error::system(format!(
+                    "{ctx}: type mismatch: {} output {}.{} to {} input {}.{}",
+                    fv.ty,
+                    c.start_element,
+                    c.start_connector,
+                    tv.ty,
+                    c.end_element,
+                    c.end_connector
+                )));
+            }
+            if c.linear.is_some() && fv.ty != VarType::Real {
+                return Err(Error::system(format!(
+                    "{ctx}: a LinearTransformation needs Real connectors, not {}",
+                    fv.ty
+                )));
+            }
+            for (comp, name) in [
+                (&c.start_element, &c.start_connector),
+                (&c.end_element, &c.end_connector),
+            ] {
+                let ci = sys.component_index(comp).unwrap_or(0);
+                let declared = ssd.components[ci]
+                    .connectors
+                    .iter()
+                    .find(|k| &k.name == name);
+                match declared {
+                    None => sys.warnings.push(format!(
+                        "{at}: connector {comp}.{name} is not declared in the SSD's ssd:Connectors \
+                         (libcosim and FMPy need it declared)"
+                    )),
+                    Some(k) => {
+                        if let Some(Err(t)) = &k.ty {
+                            return Err(Error::system(format!(
+                                "{ctx}: connector {comp}.{name} has type {t}, which is not supported"
+                            )));
+                        }
+                    }
+                }
+            }
+            if let Some(&prev) = driven.get(&to) {
+                let p = &sys.connections[prev];
+                return Err(Error::system(format!(
+                    "{ctx}: the input {}.{} is already driven by {} ({ssd_label} line {}); an input \
+                     takes one connection",
+                    c.end_element,
+                    c.end_connector,
+                    sys.name_of(p.from),
+                    p.line
+                )));
+            }
+            driven.insert(to, sys.connections.len());
+            sys.connections.push(Connection {
+                from,
+                to,
+                ty: fv.ty,
+                linear: c.linear,
+                line: c.line,
+            });
+        }
+
+        // Parameter bindings: component bindings in document order, then the system's.
+        let mut params = Vec::new();
+        for (ci, c) in ssd.components.iter().enumerate() {
+            for b in &c.bindings {
+                let set = sys.binding_set(&mut container, b, &ssd_label)?;
+                for p in &set.parameters {
+                    let name = format!("{}{}", b.prefix, p.name);
+                    let at = format!(
+                        "{} line {} (parameter set of '{}')",
+                        set.origin, p.line, c.name
+                    );
+                    let target = sys.resolve_in(ci, &name, &at)?;
+                    params.push(sys.assignment(target, p.value.clone(), at)?);
+                }
+            }
+        }
+        for b in &ssd.system_bindings {
+            let set = sys.binding_set(&mut container, b, &ssd_label)?;
+            params.extend(sys.assignments_from_set(&set, &b.prefix)?);
+        }
+        sys.parameters = params;
+        Ok(sys)
+    }
+
+    fn binding_set(
+        &self,
+        container: &mut Container,
+        b: &ssp::SsdBinding,
+        ssd_label: &str,
+    ) -> Result<ParameterSet> {
+        match (&b.inline, &b.source) {
+            (Some(set), _) => Ok(set.clone()),
+            (None, Some(src)) => {
+                let (label, bytes) = container.read(src).map_err(|e| {
+                    e.context(format!(
+                        "{ssd_label} line {}: the parameter set source=\"{src}\"",
+                        b.line
+                    ))
+                })?;
+                let text = String::from_utf8(bytes).map_err(|_| {
+                    Error::syntax(format!("{label}: malformed XML: the file is not UTF-8"))
+                })?;
+                ssp::parse_ssv(&text, &label)
+            }
+            (None, None) => Ok(ParameterSet {
+                name: None,
+                parameters: Vec::new(),
+                origin: format!("{ssd_label} line {}", b.line),
+            }),
+        }
+    }
+
+    /// Read an `.ssv` file whose names are `instance.variable` (`--ssv`).
+    pub fn load_ssv(&self, path: impl AsRef<Path>) -> Result<Vec<Assignment>> {
+        let path = path.as_ref();
+        let label = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::io(format!("cannot read the parameter set {label}"), &e))?;
+        let set = ssp::parse_ssv(&text, &label)?;
+        self.assignments_from_set(&set, "")
+    }
+
+    /// Resolve a parameter set whose names are `prefix + instance.variable`.
+    pub fn assignments_from_set(
+        &self,
+        set: &ParameterSet,
+        prefix: &str,
+    ) -> Result<Vec<Assignment>> {
+        let mut out = Vec::new();
+        for p in &set.parameters {
+            let name = format!("{prefix}{}", p.name);
+            let at = format!("{} line {}", set.origin, p.line);
+            let target = self.resolve(&name).map_err(|e| e.context(&at))?;
+            out.push(self.assignment(target, p.value.clone(), at)?);
+        }
+        Ok(out)
+    }
+
+    /// Check that a value may be set on `target` before initialization and convert it to its type.
+    pub fn assignment(&self, target: VarRef, value: Value, origin: String) -> Result<Assignment> {
+        let v = self.var(target);
+        let name = self.name_of(target);
+        let value = value.coerce(v.ty, &name).map_err(|e| e.context(&origin))?;
+        if !v.settable_at_start() {
+            return Err(Error::system(format!(
+                "{origin}: {name} is {} and cannot be set (only parameters, inputs and \
+                 variables with initial exact or approx can)",
+                v.kind()
+            )));
+        }
+        if let Some(c) = self.connections.iter().find(|c| c.to == target) {
+            return Err(Error::system(format!(
+                "{origin}: {name} is driven by the connection from {} (SSD line {}); a value set \
+                 here would be overwritten (use a scenario override to change a driven input)",
+                self.name_of(c.from),
+                c.line
+            )));
+        }
+        Ok(Assignment {
+            target,
+            value,
+            origin,
+        })
+    }
+
+    pub fn component_index(&self, name: &str) -> Option<usize> {
+        self.components.iter().position(|c| c.name == name)
+    }
+
+    pub fn model_of(&self, comp: usize) -> &Model {
+        &self.models[self.components[comp].model]
+    }
+
+    pub fn var(&self, r: VarRef) -> &VarInfo {
+        &self.model_of(r.comp).vars[r.var]
+    }
+
+    /// `instance.variable`.
+    pub fn name_of(&self, r: VarRef) -> String {
+        format!("{}.{}", self.components[r.comp].name, self.var(r).name)
+    }
+
+    /// Resolve `instance.variable` (split at the first `.`: instance names contain none).
+    pub fn resolve(&self, full: &str) -> Result<VarRef> {
+        let full = full.trim();
+        let Some((inst, var)) = full.split_once('.') else {
+            return Err(Error::system(format!(
+                "'{full}' is not of the form instance.variable"
+            )));
+        };
+        self.resolve_parts(inst, var)
+    }
+
+    /// Resolve an instance and a variable name.
+    pub fn resolve_parts(&self, inst: &str, var: &str) -> Result<VarRef> {
+        let Some(comp) = self.component_index(inst) else {
+            let names: Vec<&str> = self.components.iter().map(|c| c.name.as_str()).collect();
+            return Err(Error::system(format!(
+                "unknown instance '{inst}'{} (instances: {})",
+                suggestion(inst, names.iter().copied()),
+                names.join(", ")
+            )));
+        };
+        self.resolve_in(comp, var, "")
+    }
+
+    fn resolve_in(&self, comp: usize, var: &str, at: &str) -> Result<VarRef> {
+        let m = self.model_of(comp);
+        match m.var(var) {
+            Some(v) => Ok(VarRef { comp, var: v }),
+            None => {
+                let msg = format!(
+                    "instance '{}' ({}) has no variable '{var}'{}",
+                    self.components[comp].name,
+                    m.model_name,
+                    suggestion(var, m.vars.iter().map(|v| v.name.as_str()))
+                );
+                Err(if at.is_empty() {
+                    Error::system(msg)
+                } else {
+                    Error::system(format!("{at}: {msg}"))
+                })
+            }
+        }
+    }
+
+    /// The connection that drives an input, if any.
+    pub fn driver_of(&self, input: VarRef) -> Option<&Connection> {
+        self.connections.iter().find(|c| c.to == input)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestion_finds_close_names() {
+        let names = ["delay", "send_period", "max_delay"];
+        assert_eq!(
+            suggestion("dealy", names.iter().copied()),
+            " (did you mean 'delay'?)"
+        );
+        assert_eq!(suggestion("zzzzzzzz", names.iter().copied()), "");
+    }
+
+    #[test]
+    fn default_initial_follows_fmi2_table() {
+        let mk = |c, v| schema::ScalarVariable {
+            name: "x".into(),
+            value_reference: 1,
+            causality: c,
+            variability: v,
+            ..Default::default()
+        };
+        let p = convert_var(&mk(
+            schema::Causality::Parameter,
+            Some(schema::Variability::Fixed),
+        ))
+        .unwrap();
+        assert_eq!(p.initial, Initial::Exact);
+        assert!(p.settable_at_start());
+        assert!(!p.settable_while_running());
+        let t = convert_var(&mk(
+            schema::Causality::Parameter,
+            Some(schema::Variability::Tunable),
+        ))
+        .unwrap();
+        assert!(t.settable_while_running());
+        let o = convert_var(&mk(schema::Causality::Output, None)).unwrap();
+        assert_eq!(o.initial, Initial::Calculated);
+        assert!(!o.settable_at_start());
+        let i = convert_var(&mk(schema::Causality::Input, None)).unwrap();
+        assert_eq!(i.initial, Initial::None);
+        assert!(i.settable_at_start() && i.settable_while_running());
+        let c = convert_var(&mk(
+            schema::Causality::CalculatedParameter,
+            Some(schema::Variability::Fixed),
+        ))
+        .unwrap();
+        assert!(!c.settable_at_start());
+    }
+}

@@ -1,0 +1,596 @@
+//! Every refused input gets a clear error that names the thing (file and line, instance,
+//! variable, FMI function, simulation time), and an FMU failure keeps the rows recorded so far.
+
+mod common;
+
+use common::*;
+use landing_master::{Error, ErrorKind, Options, Simulation, System};
+
+/// series.ssd with `from` replaced by `to` (the replacement must hit).
+fn series_with(from: &str, to: &str) -> String {
+    let text = data("series.ssd");
+    assert!(text.contains(from), "{from}");
+    text.replacen(from, to, 1)
+}
+
+fn load_err(name: &str, ssd: &str) -> Error {
+    let d = folder_system(name, ssd, &[]);
+    let e = System::load(&d).expect_err("the system must be refused");
+    eprintln!("{name}: {e}");
+    e
+}
+
+fn sim_err(name: &str, opts: Options) -> Error {
+    let sys = load_folder(name, "series.ssd");
+    let e = match Simulation::new(&sys, opts) {
+        Err(e) => e,
+        Ok(mut sim) => sim.run().expect_err("the run must fail"),
+    };
+    eprintln!("{name}: {e}");
+    e
+}
+
+/// "line N" of the first line of `text` that contains `needle`.
+fn line_of(text: &str, needle: &str) -> String {
+    let n = text.lines().position(|l| l.contains(needle)).expect(needle) + 1;
+    format!("line {n}")
+}
+
+fn has(e: &Error, parts: &[&str]) {
+    for p in parts {
+        assert!(e.message.contains(p), "'{p}' not in: {}", e.message);
+    }
+}
+
+const CONN_AB: &str = r#"<ssd:Connection startElement="a" startConnector="out_x" endElement="b" endConnector="in_x"/>"#;
+
+#[test]
+fn missing_fmu_file() {
+    let text = series_with(
+        r#"<ssd:Component name="b" source="resources/Channel.fmu""#,
+        r#"<ssd:Component name="b" source="resources/Missing.fmu""#,
+    );
+    let e = load_err("missing_fmu", &text);
+    assert_eq!(e.kind, ErrorKind::System);
+    has(
+        &e,
+        &[
+            &line_of(&text, "Missing.fmu"),
+            "component 'b'",
+            "resources/Missing.fmu",
+            "not found",
+        ],
+    );
+    // Inside a zip: the entry is named.
+    let p = ssp_system(
+        "missing_fmu_zip",
+        Some(&series_with(
+            r#"source="resources/Channel.fmu" type="application/x-fmu-sharedlibrary">"#,
+            r#"source="Channel.fmu">"#,
+        )),
+        &[],
+    );
+    let e = System::load(&p).unwrap_err();
+    has(
+        &e,
+        &["component 'c'", "no entry 'Channel.fmu' in the archive"],
+    );
+}
+
+#[test]
+fn a_file_that_is_not_an_fmu() {
+    let d = folder_system(
+        "not_an_fmu",
+        &data("series.ssd"),
+        &[("resources/Channel.fmu", "hello")],
+    );
+    let e = System::load(&d).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Fmu);
+    has(
+        &e,
+        &["component 'c'", "cannot import the FMU", "Channel.fmu"],
+    );
+}
+
+#[test]
+fn unknown_instance_or_variable_in_a_connection() {
+    let e = load_err(
+        "unknown_instance_conn",
+        &series_with(
+            CONN_AB,
+            &CONN_AB.replace(r#"startElement="a""#, r#"startElement="aa""#),
+        ),
+    );
+    has(
+        &e,
+        &[
+            &line_of(&data("series.ssd"), CONN_AB),
+            "connection aa.out_x -> b.in_x",
+            "unknown instance 'aa'",
+            "did you mean 'a'",
+            "instances: c, b, a",
+        ],
+    );
+    let e = load_err(
+        "unknown_variable_conn",
+        &series_with(CONN_AB, &CONN_AB.replace(r#""out_x""#, r#""out_q""#)),
+    );
+    has(&e, &["instance 'a' (Channel) has no variable 'out_q'"]);
+}
+
+#[test]
+fn type_mismatch_in_a_connection() {
+    let e = load_err(
+        "type_mismatch_conn",
+        &series_with(CONN_AB, &CONN_AB.replace(r#""out_x""#, r#""valid""#)),
+    );
+    has(
+        &e,
+        &["type mismatch: Boolean output a.valid to Real input b.in_x"],
+    );
+    // A connector declared with another type than the FMU's.
+    let e = load_err(
+        "type_mismatch_connector",
+        &series_with(
+            r#"<ssd:Connector name="in_x" kind="input"><ssc:Real/></ssd:Connector>"#,
+            r#"<ssd:Connector name="in_x" kind="input"><ssc:Integer/></ssd:Connector>"#,
+        ),
+    );
+    has(
+        &e,
+        &[
+            &line_of(&data("series.ssd"), r#"<ssd:Connector name="in_x""#),
+            "connector c.in_x is declared Integer, but the FMU variable is Real",
+        ],
+    );
+    // A transformation on a non-Real connection.
+    let e = load_err(
+        "transform_integer",
+        &series_with(
+            CONN_AB,
+            r#"<ssd:Connection startElement="a" startConnector="n_sent" endElement="b" endConnector="in_x"><ssc:LinearTransformation factor="2"/></ssd:Connection>"#,
+        ),
+    );
+    has(
+        &e,
+        &["type mismatch: Integer output a.n_sent to Real input b.in_x"],
+    );
+}
+
+#[test]
+fn an_input_driven_twice() {
+    let second = r#"<ssd:Connection startElement="c" startConnector="out_x" endElement="b" endConnector="in_x"/>"#;
+    let text = series_with(CONN_AB, &format!("{CONN_AB}\n      {second}"));
+    let e = load_err("driven_twice", &text);
+    has(
+        &e,
+        &[
+            &format!("{}: connection c.out_x -> b.in_x", line_of(&text, second)),
+            "the input b.in_x is already driven by a.out_x",
+            &format!("{})", line_of(&text, CONN_AB)),
+        ],
+    );
+}
+
+#[test]
+fn connections_from_an_input_or_to_an_output() {
+    let e = load_err(
+        "from_input",
+        &series_with(
+            CONN_AB,
+            &CONN_AB.replace(r#"startConnector="out_x""#, r#"startConnector="in_y""#),
+        ),
+    );
+    has(
+        &e,
+        &[
+            "connection a.in_y -> b.in_x",
+            "the start a.in_y is an input",
+            "from an output to an input",
+        ],
+    );
+    let e = load_err(
+        "to_output",
+        &series_with(
+            CONN_AB,
+            &CONN_AB.replace(r#"endConnector="in_x""#, r#"endConnector="out_y""#),
+        ),
+    );
+    has(&e, &["the end b.out_y is an output"]);
+    let e = load_err(
+        "to_parameter",
+        &series_with(
+            CONN_AB,
+            &CONN_AB.replace(r#"endConnector="in_x""#, r#"endConnector="delay""#),
+        ),
+    );
+    has(&e, &["the end b.delay is a parameter (fixed)"]);
+}
+
+#[test]
+fn broken_system_files_say_which_file_and_where() {
+    // Malformed XML: an end tag that does not match.
+    let e = load_err(
+        "malformed",
+        &series_with("</ssd:Connectors>", "</ssd:Connector>"),
+    );
+    assert_eq!(e.kind, ErrorKind::Syntax);
+    has(&e, &["SystemStructure.ssd line 16", "malformed XML"]);
+    // Truncated file.
+    let text = data("series.ssd");
+    let e = load_err("truncated", &text[..text.len() / 2]);
+    has(
+        &e,
+        &["SystemStructure.ssd", "malformed XML", "is not closed"],
+    );
+    // No SystemStructure.ssd in a folder, or in an archive.
+    let d = scratch("no_ssd_folder");
+    let e = System::load(&d).unwrap_err();
+    has(&e, &["has no SystemStructure.ssd"]);
+    let p = ssp_system("no_ssd_zip", None, &[("readme.txt", "x")]);
+    let e = System::load(&p).unwrap_err();
+    has(
+        &e,
+        &[
+            "system.ssp has no SystemStructure.ssd at the root",
+            "resources/Channel.fmu",
+        ],
+    );
+    // A path that does not exist, a file that is not a zip.
+    let e = System::load(scratch("nothing").join("x.ssp")).unwrap_err();
+    has(&e, &["x.ssp does not exist"]);
+    let f = scratch("not_zip").join("x.ssp");
+    std::fs::write(&f, "not a zip").unwrap();
+    let e = System::load(&f).unwrap_err();
+    has(&e, &["x.ssp is not a readable .ssp zip archive"]);
+    // A missing .ssv source.
+    let d = folder_system("missing_ssv", &data("params.ssd"), &[]);
+    let e = System::load(&d).unwrap_err();
+    has(
+        &e,
+        &[
+            "the parameter set source=\"resources/b.ssv\"",
+            "b.ssv not found",
+        ],
+    );
+    // A broken .ssv.
+    let d = folder_system(
+        "broken_ssv",
+        &data("params.ssd"),
+        &[("resources/b.ssv", "<ssv:ParameterSet><ssv:Parameters>")],
+    );
+    let e = System::load(&d).unwrap_err();
+    has(&e, &["b.ssv", "malformed XML"]);
+    // A binding that names an unknown variable.
+    let d = folder_system(
+        "unknown_ssv_var",
+        &data("params.ssd").replace(
+            r#"name="delay"><ssv:Real value="0.05""#,
+            r#"name="dealy"><ssv:Real value="0.05""#,
+        ),
+        &[("resources/b.ssv", &data("b.ssv"))],
+    );
+    let e = System::load(&d).unwrap_err();
+    has(
+        &e,
+        &[
+            "(parameter set of 'a')",
+            "has no variable 'dealy'",
+            "did you mean 'delay'",
+        ],
+    );
+}
+
+#[test]
+fn bad_set_overrides() {
+    let set = |s: &str| Options {
+        sets: vec![s.to_string()],
+        ..Options::default()
+    };
+    let e = sim_err("set_unknown_instance", set("zz.delay=1"));
+    has(&e, &["--set 'zz.delay=1'", "unknown instance 'zz'"]);
+    let e = sim_err("set_unknown_var", set("a.dleay=1"));
+    has(
+        &e,
+        &[
+            "--set 'a.dleay=1'",
+            "has no variable 'dleay'",
+            "did you mean 'delay'",
+        ],
+    );
+    let e = sim_err("set_bad_real", set("a.delay=abc"));
+    has(
+        &e,
+        &["type mismatch: a.delay is Real, and 'abc' is not a finite number"],
+    );
+    let e = sim_err("set_bad_int", set("a.seed=1.5"));
+    has(
+        &e,
+        &["a.seed is Integer, and '1.5' is not a 32-bit integer"],
+    );
+    let e = sim_err("set_output", set("a.out_x=1"));
+    has(&e, &["a.out_x is an output and cannot be set"]);
+    let e = sim_err("set_driven", set("b.in_x=1"));
+    has(&e, &["b.in_x is driven by the connection from a.out_x"]);
+    let e = sim_err("set_no_equals", set("a.delay"));
+    assert_eq!(e.kind, ErrorKind::Usage);
+    has(&e, &["expected instance.variable=value"]);
+}
+
+#[test]
+fn bad_record_and_stop_conditions() {
+    let e = sim_err(
+        "record_unknown",
+        Options {
+            record: vec!["a.zz".into()],
+            ..Options::default()
+        },
+    );
+    has(&e, &["--record 'a.zz'", "no variable 'zz'"]);
+    let e = sim_err(
+        "record_unknown_instance",
+        Options {
+            record: vec!["q.*".into()],
+            ..Options::default()
+        },
+    );
+    has(&e, &["--record 'q.*'", "unknown instance 'q'"]);
+    let stop = |c: &str| Options {
+        stop_when: vec![c.to_string()],
+        ..Options::default()
+    };
+    let e = sim_err("stop_unknown", stop("a.landed"));
+    has(&e, &["--stop-when 'a.landed'", "no variable 'landed'"]);
+    let e = sim_err("stop_not_bool", stop("a.out_x"));
+    has(
+        &e,
+        &["a.out_x is Real; a bare name needs a Boolean variable"],
+    );
+    let e = sim_err("stop_bad_literal", stop("a.out_x>fast"));
+    has(
+        &e,
+        &[
+            "--stop-when 'a.out_x>fast'",
+            "'fast' is not a finite number",
+        ],
+    );
+    let e = sim_err("stop_bool_order", stop("a.valid>0"));
+    has(&e, &["a.valid is Boolean; use == or !="]);
+}
+
+fn scenario_err(name: &str, json: &str, file: &str) -> Error {
+    let p = scratch(&format!("{name}_file")).join(file);
+    std::fs::write(&p, json).unwrap();
+    sim_err(
+        name,
+        Options {
+            scenario: Some(p),
+            ..Options::default()
+        },
+    )
+}
+
+#[test]
+fn bad_scenarios() {
+    let ev = |body: &str| format!(r#"{{"events": [{{"time": 1.0, {body}}}]}}"#);
+    let e = scenario_err(
+        "sc_unknown_model",
+        &ev(r#""model": "zz", "variable": "in_x", "action": "override", "value": 1"#),
+        "s.json",
+    );
+    has(
+        &e,
+        &[
+            "scenario",
+            "s.json: event 1 (time 1)",
+            "unknown instance 'zz'",
+        ],
+    );
+    let e = scenario_err(
+        "sc_unknown_var",
+        &ev(r#""model": "a", "variable": "in_q", "action": "override", "value": 1"#),
+        "s.json",
+    );
+    has(&e, &["event 1", "no variable 'in_q'"]);
+    let e = scenario_err(
+        "sc_unknown_action",
+        &ev(r#""model": "a", "variable": "in_x", "action": "ramp", "value": 1"#),
+        "s.json",
+    );
+    has(
+        &e,
+        &["unknown action 'ramp' (known: override, bias, reset)"],
+    );
+    let e = scenario_err(
+        "sc_type",
+        &ev(r#""model": "a", "variable": "in_x", "action": "override", "value": true"#),
+        "s.json",
+    );
+    has(
+        &e,
+        &["type mismatch: a.in_x is Real, and the value true is not"],
+    );
+    let e = scenario_err(
+        "sc_fixed_param",
+        &ev(r#""model": "a", "variable": "delay", "action": "override", "value": 1"#),
+        "s.json",
+    );
+    has(
+        &e,
+        &[
+            "a.delay is a parameter (fixed)",
+            "only inputs and tunable parameters",
+        ],
+    );
+    let e = scenario_err(
+        "sc_no_action",
+        &ev(r#""model": "a", "variable": "in_x", "value": 1"#),
+        "s.json",
+    );
+    has(
+        &e,
+        &["'action' is given neither in the event nor in 'defaults'"],
+    );
+    let e = scenario_err(
+        "sc_typo_key",
+        &ev(r#""model": "a", "variable": "in_x", "action": "override", "valeu": 1"#),
+        "s.json",
+    );
+    has(&e, &["unknown field `valeu`"]);
+    let e = scenario_err("sc_syntax", r#"{"events": [ {"time": 1.0,"#, "s.json");
+    assert_eq!(e.kind, ErrorKind::Syntax);
+    has(&e, &["scenario", "s.json", "line 1"]);
+    let e = scenario_err("sc_yaml", "events: []", "s.yaml");
+    has(&e, &["YAML scenarios are not supported"]);
+    let e = sim_err(
+        "sc_missing",
+        Options {
+            scenario: Some(scratch("sc_missing_file").join("none.json")),
+            ..Options::default()
+        },
+    );
+    assert_eq!(e.kind, ErrorKind::Io);
+    has(&e, &["cannot read the scenario", "none.json"]);
+}
+
+#[test]
+fn an_fmu_error_before_initialization_names_the_instance_the_function_and_the_value() {
+    // The Channel refuses a send period outside its range when it is set.
+    let e = sim_err(
+        "fmu_error_set",
+        Options {
+            sets: vec!["b.send_period=-1".into()],
+            ..Options::default()
+        },
+    );
+    assert_eq!(e.kind, ErrorKind::Fmu);
+    has(
+        &e,
+        &[
+            "instance 'b' (Channel)",
+            "fmi2SetReal(send_period = -1, from --set 'b.send_period=-1')",
+            "returned Error before initialization",
+        ],
+    );
+}
+
+#[test]
+fn an_fmu_error_in_initialization_names_the_instance_and_the_time() {
+    // delay > max_delay is refused when the model initializes.
+    let e = sim_err(
+        "fmu_error_init",
+        Options {
+            sets: vec!["c.delay=20".into()],
+            ..Options::default()
+        },
+    );
+    assert_eq!(e.kind, ErrorKind::Fmu);
+    has(
+        &e,
+        &[
+            "instance 'c' (Channel)",
+            "InitializationMode returned Error",
+        ],
+    );
+    assert!(
+        e.message.contains("during initialization (t = 0 s)") || e.message.contains("at t = 0 s"),
+        "{}",
+        e.message
+    );
+}
+
+#[test]
+fn an_fmu_error_during_the_run_names_the_instance_the_function_and_the_time_and_keeps_the_rows() {
+    // a -> b with factor 1e308: when a's output becomes 10 (override at 0.5 s), b's input is
+    // infinite and the Channel refuses it.
+    let text = series_with(
+        CONN_AB,
+        &CONN_AB.replace(
+            "/>",
+            r#"><ssc:LinearTransformation factor="1e308"/></ssd:Connection>"#,
+        ),
+    );
+    let d = folder_system("fmu_error_run", &text, &[]);
+    let sys = System::load(&d).unwrap();
+    let sc = scratch("fmu_error_run_files").join("sc.json");
+    std::fs::write(
+        &sc,
+        r#"{"events": [{"time": 0.5, "model": "a", "variable": "in_x", "action": "override", "value": 10}]}"#,
+    )
+    .unwrap();
+    let csv = scratch("fmu_error_run_out").join("out.csv");
+    let mut sim = Simulation::new(
+        &sys,
+        Options {
+            scenario: Some(sc),
+            record: vec!["a.out_x".into()],
+            output_file: Some(csv.clone()),
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    let e = sim.run().unwrap_err();
+    eprintln!("{e}");
+    assert_eq!(e.kind, ErrorKind::Fmu);
+    // Gauss-Seidel: b steps right after a in the step that starts at 0.5 s.
+    has(
+        &e,
+        &[
+            "instance 'b' (Channel)",
+            "fmi2SetReal (connected inputs) returned Error at t = 0.5 s (step 51 of 200)",
+        ],
+    );
+    // The rows up to the failing step are kept, in memory and in the CSV.
+    assert_eq!(sim.series().len(), 51);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), 1 + 51);
+    assert!(text.lines().last().unwrap().starts_with("0.5,"));
+    // The failed simulation refuses to go on.
+    assert!(sim.step().is_err());
+    assert!(sim.finish().is_err());
+}
+
+#[test]
+fn bad_times_and_options() {
+    let e = sim_err(
+        "bad_stop",
+        Options {
+            stop_time: Some(0.0),
+            ..Options::default()
+        },
+    );
+    assert_eq!(e.kind, ErrorKind::Usage);
+    has(&e, &["stop time 0 s must be after the start time 0 s"]);
+    let e = sim_err(
+        "bad_step",
+        Options {
+            step_size: Some(-0.1),
+            ..Options::default()
+        },
+    );
+    has(&e, &["step size -0.1 s must be > 0"]);
+    let e = sim_err(
+        "bad_decimation",
+        Options {
+            decimation: 0,
+            ..Options::default()
+        },
+    );
+    has(&e, &["--decimation must be at least 1"]);
+    // No stop time anywhere.
+    let text = data("loop.ssd").replace(r#" stopTime="1""#, "");
+    let d = folder_system("no_stop_sys", &text, &[]);
+    let sys = System::load(&d).unwrap();
+    let e = Simulation::new(&sys, Options::default()).err().unwrap();
+    has(&e, &["no stop time: give --stop-time"]);
+    // An output file in a folder that does not exist.
+    let e = sim_err(
+        "bad_output",
+        Options {
+            output_file: Some(scratch("bad_output_dir").join("no/such/dir/x.csv")),
+            ..Options::default()
+        },
+    );
+    assert_eq!(e.kind, ErrorKind::Io);
+    has(&e, &["cannot create the output file", "x.csv"]);
+}
