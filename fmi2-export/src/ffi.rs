@@ -892,6 +892,9 @@ macro_rules! export_fmu {
             ::std::sync::Arc::clone(META.get_or_init(|| ::std::sync::Arc::new($crate::Meta::new())))
         }
 
+        /// The 34 C functions, also reachable from Rust (benchmarks call them through the C ABI).
+        pub use __fmi2_exports::*;
+
         #[doc(hidden)]
         pub mod __fmi2_exports {
             use super::*;

@@ -1,0 +1,251 @@
+//! Rigid-body kinematics and dynamics of Beard & McLain chapter 3 (reference note 1.3): NED position,
+//! body velocity, unit quaternion attitude, body rates, integrated with classical RK4.
+//!
+//! Frame: the runway frame is NED with north = runway axis (`x`), east = right of the runway (`y`),
+//! down = `-h`. Body axes: x forward, y right wing, z down.
+
+/// Number of integrated states: 13 rigid-body states plus two specific-work integrals (J/kg) used to
+/// account for the energy put in by thrust and taken out by the aerodynamic force.
+pub const NS: usize = 15;
+
+/// Indices into the state vector.
+pub mod ix {
+    pub const PN: usize = 0;
+    pub const PE: usize = 1;
+    pub const PD: usize = 2;
+    pub const U: usize = 3;
+    pub const V: usize = 4;
+    pub const W: usize = 5;
+    pub const E0: usize = 6;
+    pub const E1: usize = 7;
+    pub const E2: usize = 8;
+    pub const E3: usize = 9;
+    pub const P: usize = 10;
+    pub const Q: usize = 11;
+    pub const R: usize = 12;
+    /// Specific work of the thrust, `int T u_r dt / m`, J/kg.
+    pub const W_THRUST: usize = 13;
+    /// Specific work of the aerodynamic force, `int F_aero . v_air dt / m`, J/kg (negative: drag).
+    pub const W_AERO: usize = 14;
+}
+
+pub type State = [f64; NS];
+pub type V3 = [f64; 3];
+pub type M3 = [[f64; 3]; 3];
+
+/// Rotation body -> NED from a (not necessarily unit) quaternion `e = (e0, e1, e2, e3)` (Beard & McLain
+/// eq. B.3). Within an RK4 stage the quaternion is used as integrated; it is renormalised after each step.
+#[inline]
+pub fn rot_body_to_ned(e0: f64, e1: f64, e2: f64, e3: f64) -> M3 {
+    let (e00, e11, e22, e33) = (e0 * e0, e1 * e1, e2 * e2, e3 * e3);
+    [
+        [
+            e11 + e00 - e22 - e33,
+            2.0 * (e1 * e2 - e3 * e0),
+            2.0 * (e1 * e3 + e2 * e0),
+        ],
+        [
+            2.0 * (e1 * e2 + e3 * e0),
+            e22 + e00 - e11 - e33,
+            2.0 * (e2 * e3 - e1 * e0),
+        ],
+        [
+            2.0 * (e1 * e3 - e2 * e0),
+            2.0 * (e2 * e3 + e1 * e0),
+            e33 + e00 - e11 - e22,
+        ],
+    ]
+}
+
+/// `R v`.
+#[inline]
+pub fn mul(r: &M3, v: V3) -> V3 {
+    [
+        r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
+        r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
+        r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
+    ]
+}
+
+/// `R^T v`.
+#[inline]
+pub fn mul_t(r: &M3, v: V3) -> V3 {
+    [
+        r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
+        r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
+        r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
+    ]
+}
+
+/// Quaternion from 3-2-1 Euler angles (roll `phi`, pitch `theta`, yaw `psi`), rad.
+pub fn quat_from_euler(phi: f64, theta: f64, psi: f64) -> [f64; 4] {
+    let (sp, cp) = (0.5 * phi).sin_cos();
+    let (st, ct) = (0.5 * theta).sin_cos();
+    let (ss, cs) = (0.5 * psi).sin_cos();
+    [
+        cs * ct * cp + ss * st * sp,
+        cs * ct * sp - ss * st * cp,
+        cs * st * cp + ss * ct * sp,
+        ss * ct * cp - cs * st * sp,
+    ]
+}
+
+/// Roll from a unit quaternion, rad.
+#[inline]
+pub fn phi_of(e: &[f64]) -> f64 {
+    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
+    (2.0 * (e0 * e1 + e2 * e3)).atan2(e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2)
+}
+
+/// Pitch from a unit quaternion, rad (argument clamped so rounding cannot give NaN).
+#[inline]
+pub fn theta_of(e: &[f64]) -> f64 {
+    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
+    (2.0 * (e0 * e2 - e1 * e3)).clamp(-1.0, 1.0).asin()
+}
+
+/// Yaw (heading from the runway axis towards `y`) from a unit quaternion, rad in (-pi, pi].
+#[inline]
+pub fn psi_of(e: &[f64]) -> f64 {
+    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
+    (2.0 * (e0 * e3 + e1 * e2)).atan2(e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3)
+}
+
+/// Derivative of the 13 rigid-body states (Beard & McLain eqs. 3.14-3.17 with the quaternion form B.1),
+/// given the rotation of the current stage, the total body force (gravity included), N, and the body
+/// moment, N m. Writes `dx[0..13]`; the work integrals are filled by the caller.
+#[inline]
+pub fn rigid_body_derivative(
+    af: &crate::params::Airframe,
+    x: &State,
+    rot: &M3,
+    f: V3,
+    m: V3,
+    dx: &mut State,
+) {
+    let (u, v, w) = (x[ix::U], x[ix::V], x[ix::W]);
+    let (e0, e1, e2, e3) = (x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
+    let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
+    // Position: p_dot = R_b^i v_b.
+    let pd = mul(rot, [u, v, w]);
+    dx[ix::PN] = pd[0];
+    dx[ix::PE] = pd[1];
+    dx[ix::PD] = pd[2];
+    // Translation: v_dot = -omega x v + f/m.
+    let inv_m = af.inv_mass;
+    dx[ix::U] = r * v - q * w + f[0] * inv_m;
+    dx[ix::V] = p * w - r * u + f[1] * inv_m;
+    dx[ix::W] = q * u - p * v + f[2] * inv_m;
+    // Attitude: e_dot = 1/2 Omega(p, q, r) e.
+    dx[ix::E0] = 0.5 * (-p * e1 - q * e2 - r * e3);
+    dx[ix::E1] = 0.5 * (p * e0 + r * e2 - q * e3);
+    dx[ix::E2] = 0.5 * (q * e0 - r * e1 + p * e3);
+    dx[ix::E3] = 0.5 * (r * e0 + q * e1 - p * e2);
+    // Rotation (book p. 36 with the precomputed Gamma constants).
+    dx[ix::P] = af.g1 * p * q - af.g2 * q * r + af.g3 * m[0] + af.g4 * m[2];
+    dx[ix::Q] = af.g5 * p * r - af.g6 * (p * p - r * r) + m[1] * af.inv_jy;
+    dx[ix::R] = af.g7 * p * q - af.g1 * q * r + af.g4 * m[0] + af.g8 * m[2];
+}
+
+/// Renormalise the quaternion part of the state (after each RK4 step, reference 1.3).
+#[inline]
+pub fn normalize_quaternion(x: &mut State) {
+    let n = (x[ix::E0] * x[ix::E0]
+        + x[ix::E1] * x[ix::E1]
+        + x[ix::E2] * x[ix::E2]
+        + x[ix::E3] * x[ix::E3])
+        .sqrt();
+    if n > 0.0 && n.is_finite() {
+        let k = 1.0 / n;
+        x[ix::E0] *= k;
+        x[ix::E1] *= k;
+        x[ix::E2] *= k;
+        x[ix::E3] *= k;
+    }
+}
+
+/// One classical RK4 step of `x_dot = f(t, x)`. The closure writes the derivative into its last
+/// argument; it is called with stage times `t`, `t + dt/2`, `t + dt/2`, `t + dt`. Returns the first
+/// stage's derivative (the "measurement" at the start of the step). No allocation.
+#[inline]
+pub fn rk4<F: FnMut(f64, &State, &mut State)>(t: f64, x: &mut State, dt: f64, mut f: F) -> State {
+    let mut k1 = [0.0; NS];
+    let mut k2 = [0.0; NS];
+    let mut k3 = [0.0; NS];
+    let mut k4 = [0.0; NS];
+    let mut xs = [0.0; NS];
+    f(t, x, &mut k1);
+    for i in 0..NS {
+        xs[i] = x[i] + 0.5 * dt * k1[i];
+    }
+    f(t + 0.5 * dt, &xs, &mut k2);
+    for i in 0..NS {
+        xs[i] = x[i] + 0.5 * dt * k2[i];
+    }
+    f(t + 0.5 * dt, &xs, &mut k3);
+    for i in 0..NS {
+        xs[i] = x[i] + dt * k3[i];
+    }
+    f(t + dt, &xs, &mut k4);
+    let h6 = dt / 6.0;
+    for i in 0..NS {
+        x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+    k1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn euler_quaternion_round_trip_and_orthonormal_rotation() {
+        for &(phi, theta, psi) in &[
+            (0.1, -0.2, 0.3),
+            (-1.0, 0.5, 3.0),
+            (0.0, 0.0, -2.5),
+            (0.7, 1.2, 1.0),
+        ] {
+            let e = quat_from_euler(phi, theta, psi);
+            let n: f64 = e.iter().map(|x| x * x).sum();
+            assert!((n - 1.0).abs() < 1e-14);
+            assert!((phi_of(&e) - phi).abs() < 1e-12);
+            assert!((theta_of(&e) - theta).abs() < 1e-12);
+            assert!((psi_of(&e) - psi).abs() < 1e-12);
+            let r = rot_body_to_ned(e[0], e[1], e[2], e[3]);
+            for i in 0..3 {
+                for j in 0..3 {
+                    let d: f64 = (0..3).map(|k| r[i][k] * r[j][k]).sum();
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((d - want).abs() < 1e-14);
+                }
+            }
+            // Body x axis points along the heading and pitch: R [1 0 0] = (ct cs, ct ss, -st).
+            let xb = mul(&r, [1.0, 0.0, 0.0]);
+            assert!((xb[0] - theta.cos() * psi.cos()).abs() < 1e-12);
+            assert!((xb[1] - theta.cos() * psi.sin()).abs() < 1e-12);
+            assert!((xb[2] + theta.sin()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn rk4_is_fourth_order_on_a_linear_oscillator() {
+        // x'' = -x on states 0, 1; exact solution cos t.
+        let run = |dt: f64| {
+            let mut x = [0.0; NS];
+            x[0] = 1.0;
+            let n = (1.0 / dt).round() as usize;
+            for k in 0..n {
+                rk4(k as f64 * dt, &mut x, dt, |_, s, d| {
+                    *d = [0.0; NS];
+                    d[0] = s[1];
+                    d[1] = -s[0];
+                });
+            }
+            (x[0] - 1f64.cos()).abs()
+        };
+        let (e1, e2) = (run(0.1), run(0.05));
+        let order = (e1 / e2).log2();
+        assert!((order - 4.0).abs() < 0.1, "order {order}");
+    }
+}

@@ -1,0 +1,1338 @@
+//! # Aircraft FMU
+//!
+//! A 6-DOF fixed-wing UAV (the Aerosonde of Beard & McLain, `mavsim_public` parameter set, reference note
+//! section 1) with a PX4-style TECS on ground speed ([`tecs`]), a cascaded lateral autopilot
+//! ([`lateral`]), steady wind, Dryden turbulence and a 1-cosine gust ([`wind`]), exported as an FMI 2.0
+//! Co-Simulation FMU with model identifier `Aircraft`.
+//!
+//! Frame and units: runway-fixed, `x` along the runway, `y` to its right, `h` up (NED with north = runway
+//! axis, east = `y`, down = `-h`); course and heading from the runway axis towards `y`; SI units, angles
+//! in rad.
+//!
+//! ## One internal step (`dt_internal`, default 1 ms)
+//! 1. The control law is evaluated at the present state and inputs (cached from the end of the previous
+//!    step unless an input was written or the step size changed): TECS thrust command and elevator,
+//!    course/roll loops, throttle from the inverse propeller model.
+//! 2. A new turbulence sample is drawn (held over the step).
+//! 3. RK4 advances the airframe with the actuators held; the gust is evaluated at the stage times.
+//! 4. The controller states advance (integrators, filters) with the measurements of the step start
+//!    (the accelerations come from RK4's first stage).
+//! 5. The law is evaluated again at the new state: every output, including the effort model, describes
+//!    the present instant.
+//!
+//! ## Effort model of the energy port (reference 5.8, finding 3)
+//! `T_cmd` is the thrust that TECS commands at the present state for the currently held `V_k_des`, and
+//! `dT_cmd_dV` its exact slope with respect to `V_k_des` (zero while a limit acts). A master that writes a
+//! new command `V'` can therefore predict the thrust command of the first internal step of the next
+//! `fmi2DoStep` as `T_cmd + dT_cmd_dV (V' - V_k_des)`; `T_cmd_applied` reports the thrust command actually
+//! used in the first internal step of the last `fmi2DoStep` (or after the last input write). Likewise `F_lat_cmd` (commanded
+//! lateral force `m a_lat`) and `dF_lat_dchi` for the course command.
+//!
+//! ## Ground contact
+//! When `h` drops below `h_crash` (default -1 m, well below any platform), the step ends with
+//! [`StepOutcome::Terminate`]: the FMU answers `fmi2Discard`, `fmi2Terminated = true`.
+
+pub mod dynamics;
+pub mod fastmath;
+pub mod forces;
+pub mod kinematics;
+pub mod lateral;
+pub mod params;
+pub mod propulsion;
+pub mod tecs;
+pub mod trim;
+pub mod wind;
+
+use dynamics::{Actuators, air_relative_velocity, derivative_near, inertial_acceleration};
+use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
+use kinematics::{State, V3, ix, mul, normalize_quaternion, rk4, rot_body_to_ned};
+use lateral::{LateralOut, LateralParams, LateralState};
+use params::Airframe;
+use propulsion::Propulsion;
+use serde::{Deserialize, Serialize};
+use tecs::{TecsMeas, TecsOut, TecsParams, TecsState};
+use trim::TrimTable;
+use wind::{Dryden, Gust};
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// FMU parameters (start values in the variable table only).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct Params {
+    pub dt_internal: f64,
+    pub x0: f64,
+    pub y0: f64,
+    pub h0: f64,
+    pub v_k0: f64,
+    pub chi0: f64,
+    pub h_crash: f64,
+    // airframe
+    pub mass: f64,
+    pub jx: f64,
+    pub jy: f64,
+    pub jz: f64,
+    pub jxz: f64,
+    pub s_wing: f64,
+    pub b: f64,
+    pub c: f64,
+    pub rho: f64,
+    pub g: f64,
+    pub c_d_p: f64,
+    pub c_n_p: f64,
+    // wind
+    pub wind_x: f64,
+    pub wind_y: f64,
+    pub wind_h: f64,
+    pub turbulence: i32,
+    pub turb_seed: i32,
+    pub gust: Gust,
+    // controllers
+    pub tecs: TecsParams,
+    pub thrust_hold: bool,
+    pub lat: LateralParams,
+}
+
+/// FMU inputs.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Desired ground speed, m/s.
+    pub v_k_des: f64,
+    /// Desired course, rad.
+    pub chi_des: f64,
+    /// Desired height above the runway, m.
+    pub h_des: f64,
+}
+
+/// The control law evaluated at the present instant (see the crate docs).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct Law {
+    pub meas: TecsMeas,
+    pub tecs: TecsOut,
+    pub lat: LateralOut,
+    pub act: Actuators,
+    /// Ground velocity in the runway frame (NED), m/s.
+    pub v_ned: V3,
+    /// Course and roll, rad.
+    pub chi: f64,
+    pub phi: f64,
+    /// Air-relative body velocity, m/s.
+    pub v_rel: V3,
+    /// Wind (steady + gust) in NED at this instant, m/s.
+    pub wind_ned: V3,
+}
+
+/// The Aircraft model: parameters, inputs, airframe, state, controllers and the cached law.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct Aircraft {
+    pub p: Params,
+    pub u: Inputs,
+    af: Airframe,
+    prop: Propulsion,
+    table: TrimTable,
+    x: State,
+    t: f64,
+    tecs: TecsState,
+    lat: LateralState,
+    dryden: Dryden,
+    wind_steady: V3,
+    law: Law,
+    law_dt: f64,
+    law_stale: bool,
+    inputs_written: bool,
+    initialized: bool,
+    t_cmd_applied: f64,
+    f_lat_cmd_applied: f64,
+    t_hold: f64,
+    gains_dt: f64,
+    k_ste: f64,
+    k_v: f64,
+    k_wash: f64,
+    /// Trim at initialization (for outputs and tests).
+    trim_thrust: f64,
+    trim_residual: f64,
+}
+
+fn check_pos(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
+    if v.is_nan() || v <= 0.0 || !v.is_finite() {
+        return Err(ModelError::new(format!(
+            "parameter {name} = {v} {unit} must be > 0"
+        )));
+    }
+    Ok(())
+}
+
+fn check_nonneg(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
+    if v.is_nan() || v < 0.0 || !v.is_finite() {
+        return Err(ModelError::new(format!(
+            "parameter {name} = {v} {unit} must be >= 0"
+        )));
+    }
+    Ok(())
+}
+
+fn check_finite(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
+    if !v.is_finite() {
+        return Err(ModelError::new(format!(
+            "parameter {name} = {v} {unit} must be finite"
+        )));
+    }
+    Ok(())
+}
+
+impl Aircraft {
+    /// The airframe with the FMU's parameter overrides, derived constants computed.
+    fn airframe(&self) -> Airframe {
+        let p = &self.p;
+        let mut af = Airframe::aerosonde();
+        af.mass = p.mass;
+        af.jx = p.jx;
+        af.jy = p.jy;
+        af.jz = p.jz;
+        af.jxz = p.jxz;
+        af.s = p.s_wing;
+        af.b = p.b;
+        af.c = p.c;
+        af.rho = p.rho;
+        af.g = p.g;
+        af.c_d_p = p.c_d_p;
+        af.c_n_p = p.c_n_p;
+        af.derive();
+        af
+    }
+
+    fn validate_controllers(&self) -> Result<(), ModelError> {
+        let t = &self.p.tecs;
+        let l = &self.p.lat;
+        check_pos("dt_internal", self.p.dt_internal, "s")?;
+        for (n, v, u) in [
+            ("FW_T_CLMB_MAX", t.clmb_max, "m/s"),
+            ("FW_T_SINK_MIN", t.sink_min, "m/s"),
+            ("FW_T_SINK_MAX", t.sink_max, "m/s"),
+            ("FW_T_ALT_TC", t.alt_tc, "s"),
+            ("FW_T_TAS_TC", t.tas_tc, "s"),
+            ("FW_T_STE_R_TC", t.ste_r_tc, "s"),
+            ("FW_T_SPD_R_TC", t.spd_r_tc, "s"),
+            ("FW_T_VERT_ACC", t.vert_acc, "m/s2"),
+            ("FW_T_CLMB_R_SP", t.clmb_r_sp, "m/s"),
+            ("FW_T_SINK_R_SP", t.sink_r_sp, "m/s"),
+            ("FW_AIRSPD_MIN", t.airspd_min, "m/s"),
+            ("FW_AIRSPD_TRIM", t.airspd_trim, "m/s"),
+            ("FW_AIRSPD_MAX", t.airspd_max, "m/s"),
+            ("delta_e_max", t.de_max, "rad"),
+            ("kp_chi", l.kp_chi, "1"),
+            ("kp_phi", l.kp_phi, "1"),
+            ("phi_max", l.phi_max, "rad"),
+            ("delta_a_max", l.da_max, "rad"),
+            ("roll_rate_max", l.roll_rate_max, "rad/s"),
+            ("delta_r_max", l.dr_max, "rad"),
+            ("tau_yaw_washout", l.tau_yd, "s"),
+        ] {
+            check_pos(n, v, u)?;
+        }
+        for (n, v, u) in [
+            ("FW_T_HRATE_FF", t.hrate_ff, "1"),
+            ("FW_T_THR_DAMP", t.thr_damp, "1"),
+            ("FW_T_I_GAIN_THR", t.i_gain_thr, "1/s"),
+            ("FW_T_I_GAIN_PIT", t.i_gain_pit, "1/s"),
+            ("FW_T_PTCH_DAMP", t.ptch_damp, "1"),
+            ("FW_T_SPDWEIGHT", t.spdweight, "1"),
+            ("FW_T_SEB_R_FF", t.seb_r_ff, "1"),
+            ("FW_T_I_THR_MAX", t.i_thr_max, "N"),
+            ("ki_chi", l.ki_chi, "1/s"),
+            ("ki_phi", l.ki_phi, "1/s"),
+            ("kd_phi", l.kd_phi, "s"),
+            ("k_yaw_damper", l.k_yd, "s"),
+            ("k_bank_prot", l.k_bank_prot, "1"),
+        ] {
+            check_nonneg(n, v, u)?;
+        }
+        if t.kp_theta.is_nan() || t.kp_theta >= 0.0 {
+            return Err(ModelError::new(format!(
+                "parameter kp_theta = {} must be < 0 (positive elevator pitches the nose down)",
+                t.kp_theta
+            )));
+        }
+        if t.kd_theta.is_nan() || t.kd_theta > 0.0 {
+            return Err(ModelError::new(format!(
+                "parameter kd_theta = {} s must be <= 0 (positive elevator pitches the nose down)",
+                t.kd_theta
+            )));
+        }
+        if !(t.p_lim_min < 0.0 && t.p_lim_max > 0.0) {
+            return Err(ModelError::new(format!(
+                "parameters FW_P_LIM_MIN = {} rad and FW_P_LIM_MAX = {} rad must satisfy FW_P_LIM_MIN < 0 < FW_P_LIM_MAX",
+                t.p_lim_min, t.p_lim_max
+            )));
+        }
+        if !(t.airspd_min < t.airspd_trim && t.airspd_trim < t.airspd_max) {
+            return Err(ModelError::new(format!(
+                "parameters FW_AIRSPD_MIN = {} < FW_AIRSPD_TRIM = {} < FW_AIRSPD_MAX = {} m/s must hold",
+                t.airspd_min, t.airspd_trim, t.airspd_max
+            )));
+        }
+        if l.phi_max >= 80.0 * DEG {
+            return Err(ModelError::new(format!(
+                "parameter phi_max = {} rad must be below 80 deg",
+                l.phi_max
+            )));
+        }
+        Ok(())
+    }
+
+    /// Recompute the exact filter gains for step `dt`.
+    fn gains_for(&mut self, dt: f64) {
+        if dt != self.gains_dt {
+            self.gains_dt = dt;
+            self.k_ste = tecs::lp_gain(dt, self.p.tecs.ste_r_tc);
+            self.k_v = tecs::lp_gain(dt, self.p.tecs.spd_r_tc);
+            self.k_wash = tecs::lp_gain(dt, self.p.lat.tau_yd);
+        }
+    }
+
+    /// Evaluate the control law at the present state, time `self.t`, for the coming step `dt`.
+    fn evaluate_law(&mut self, dt: f64, v_k_des: f64, chi_des: f64, h_des: f64) {
+        let x = &self.x;
+        let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
+        let v_ned = mul(&rot, [x[ix::U], x[ix::V], x[ix::W]]);
+        let gn = self.p.gust.ned(self.t);
+        let wind_ned = [
+            self.wind_steady[0] + gn[0],
+            self.wind_steady[1] + gn[1],
+            self.wind_steady[2] + gn[2],
+        ];
+        let vr = air_relative_velocity(x, &rot, wind_ned, self.dryden.gust);
+        let va = (vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]).sqrt();
+        let v_k = (v_ned[0] * v_ned[0] + v_ned[1] * v_ned[1]).sqrt();
+        let chi = fastmath::atan2(v_ned[1], v_ned[0]);
+        let phi = fastmath::atan2(rot[2][1], rot[2][2]);
+        let theta = fastmath::asin(-rot[2][0]);
+        // cos(phi) from the rotation; floored at 60 deg bank for the turn compensation.
+        let c_ = (rot[2][1] * rot[2][1] + rot[2][2] * rot[2][2]).sqrt();
+        let cos_phi = if c_ > 0.0 { rot[2][2] / c_ } else { 1.0 }.max(0.5);
+        let (t_min, t_max) = self.prop.thrust_limits(va);
+        let meas = TecsMeas {
+            h: -x[ix::PD],
+            h_dot: -v_ned[2],
+            v_k,
+            v_a: va,
+            theta,
+            q: x[ix::Q],
+            cos_phi,
+            mass: self.af.mass,
+            g: self.af.g,
+            inv_mass: self.af.inv_mass,
+            inv_g: 1.0 / self.af.g,
+            t_min,
+            t_max,
+            trim: self.table.lookup(va),
+            trim_turn: self.table.lookup(va * cos_phi.sqrt()),
+        };
+        let hold = if self.p.thrust_hold {
+            Some(self.t_hold)
+        } else {
+            None
+        };
+        let to = tecs::evaluate(&self.p.tecs, &self.tecs, v_k_des, h_des, &meas, hold, dt);
+        let lo = lateral::evaluate(
+            &self.p.lat,
+            &self.lat,
+            chi_des,
+            chi,
+            phi,
+            x[ix::P],
+            x[ix::R],
+            self.af.mass,
+            self.af.g,
+            dt,
+        );
+        let act = Actuators {
+            surfaces: forces::Surfaces {
+                de: to.delta_e,
+                da: lo.da,
+                dr: lo.dr,
+            },
+            delta_t: self.prop.throttle_for_thrust(to.t_cmd, va),
+        };
+        self.law = Law {
+            meas,
+            tecs: to,
+            lat: lo,
+            act,
+            v_ned,
+            chi,
+            phi,
+            v_rel: vr,
+            wind_ned,
+        };
+        self.law_dt = dt;
+        self.law_stale = false;
+    }
+
+    fn refresh_law(&mut self, dt: f64) {
+        let (v, c, h) = (self.u.v_k_des, self.u.chi_des, self.u.h_des);
+        self.evaluate_law(dt, v, c, h);
+    }
+
+    fn mark_inputs(&mut self) {
+        self.law_stale = true;
+        self.inputs_written = true;
+    }
+
+    // ---- derived outputs (computed on read)
+
+    /// Angle of attack, rad.
+    pub fn alpha(&self) -> f64 {
+        fastmath::atan2(self.law.v_rel[2], self.law.v_rel[0])
+    }
+    /// Sideslip, rad.
+    pub fn beta(&self) -> f64 {
+        let va = self.law.meas.v_a.max(forces::VA_MIN);
+        fastmath::asin(self.law.v_rel[1] / va)
+    }
+    /// Heading, rad.
+    pub fn psi(&self) -> f64 {
+        kinematics::psi_of(&self.x[ix::E0..=ix::E3])
+    }
+    /// Thrust at the present throttle and airspeed, N.
+    pub fn thrust(&self) -> f64 {
+        self.prop
+            .forward(self.law.act.delta_t, self.law.meas.v_a)
+            .thrust
+    }
+    /// Rotor speed, rad/s.
+    pub fn omega(&self) -> f64 {
+        self.prop.omega(self.law.act.delta_t, self.law.meas.v_a)
+    }
+    /// Specific total energy `g h + |v|^2 / 2` with the inertial (ground) velocity, J/kg.
+    pub fn e_spec(&self) -> f64 {
+        let v = &self.law.v_ned;
+        self.af.g * (-self.x[ix::PD]) + 0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    }
+    /// The integrated state (for white-box tests).
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+    /// The present control law (for white-box tests).
+    pub fn law(&self) -> &Law {
+        &self.law
+    }
+    /// Largest residual of the initial trim.
+    pub fn trim_residual(&self) -> f64 {
+        self.trim_residual
+    }
+}
+
+impl Model for Aircraft {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Aircraft",
+        description: "6-DOF Aerosonde fixed-wing UAV (Beard & McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust",
+        start_time: 0.0,
+        stop_time: 60.0,
+        step_size: 0.01,
+    };
+
+    fn variables(t: &mut VarTable<Self>) {
+        // ---------------------------------------------------------------- inputs
+        t.real_input(
+            "V_k_des",
+            "Desired ground speed (horizontal)",
+            |m| m.u.v_k_des,
+            |m, v| {
+                m.u.v_k_des = v;
+                m.mark_inputs();
+            },
+        )
+        .unit("m/s")
+        .start(20.0);
+        t.real_input(
+            "chi_des",
+            "Desired course, from the runway axis towards y",
+            |m| m.u.chi_des,
+            |m, v| {
+                m.u.chi_des = v;
+                m.mark_inputs();
+            },
+        )
+        .unit("rad")
+        .start(0.0);
+        t.real_input(
+            "h_des",
+            "Desired height above the runway",
+            |m| m.u.h_des,
+            |m, v| {
+                m.u.h_des = v;
+                m.mark_inputs();
+            },
+        )
+        .unit("m")
+        .start(15.0);
+
+        // ---------------------------------------------------------------- outputs: motion
+        t.real_output("x", "Position along the runway", |m| m.x[ix::PN])
+            .unit("m");
+        t.real_output("y", "Position to the right of the runway axis", |m| {
+            m.x[ix::PE]
+        })
+        .unit("m");
+        t.real_output("h", "Height above the runway", |m| -m.x[ix::PD])
+            .unit("m");
+        t.real_output("vx", "Ground velocity along the runway", |m| m.law.v_ned[0])
+            .unit("m/s");
+        t.real_output("vy", "Ground velocity towards y", |m| m.law.v_ned[1])
+            .unit("m/s");
+        t.real_output("h_dot", "Rate of climb", |m| -m.law.v_ned[2])
+            .unit("m/s");
+        t.real_output("V_k", "Ground speed (horizontal)", |m| m.law.meas.v_k)
+            .unit("m/s");
+        t.real_output("chi", "Course, from the runway axis towards y", |m| {
+            m.law.chi
+        })
+        .unit("rad");
+        t.real_output("V_a", "Airspeed", |m| m.law.meas.v_a)
+            .unit("m/s");
+        t.real_output("alpha", "Angle of attack", |m| m.alpha())
+            .unit("rad");
+        t.real_output("beta", "Sideslip angle", |m| m.beta())
+            .unit("rad");
+        t.real_output("phi", "Roll angle", |m| m.law.phi)
+            .unit("rad");
+        t.real_output("theta", "Pitch angle", |m| m.law.meas.theta)
+            .unit("rad");
+        t.real_output("psi", "Heading, from the runway axis towards y", |m| {
+            m.psi()
+        })
+        .unit("rad");
+        t.real_output("p", "Roll rate (body)", |m| m.x[ix::P])
+            .unit("rad/s");
+        t.real_output("q", "Pitch rate (body)", |m| m.x[ix::Q])
+            .unit("rad/s");
+        t.real_output("r", "Yaw rate (body)", |m| m.x[ix::R])
+            .unit("rad/s");
+        // ---------------------------------------------------------------- outputs: actuators, thrust
+        t.real_output("delta_e", "Elevator (positive trailing edge down)", |m| {
+            m.law.act.surfaces.de
+        })
+        .unit("rad");
+        t.real_output("delta_a", "Aileron", |m| m.law.act.surfaces.da)
+            .unit("rad");
+        t.real_output("delta_r", "Rudder (yaw damper only; 0 by default)", |m| {
+            m.law.act.surfaces.dr
+        })
+        .unit("rad");
+        t.real_output("delta_t", "Throttle 0..1", |m| m.law.act.delta_t)
+            .unit("1");
+        t.real_output("T", "Thrust at the present throttle and airspeed", |m| {
+            m.thrust()
+        })
+        .unit("N");
+        t.real_output(
+            "T_cmd",
+            "Thrust commanded by TECS at the present state for the held V_k_des (effort of the energy port)",
+            |m| m.law.tecs.t_cmd,
+        )
+        .unit("N");
+        t.real_output(
+            "T_trim",
+            "Thrust for level trim at the present airspeed",
+            |m| m.law.meas.trim.thrust,
+        )
+        .unit("N");
+        t.real_output(
+            "dT_cmd_dV",
+            "Exact slope of T_cmd with respect to V_k_des at the present state (0 while a limit acts)",
+            |m| m.law.tecs.dt_cmd_dv,
+        )
+        .unit("N.s/m");
+        t.real_output(
+            "T_cmd_applied",
+            "Thrust command used in the first internal step of the last communication step",
+            |m| m.t_cmd_applied,
+        )
+        .unit("N");
+        t.real_output(
+            "F_lat_cmd",
+            "Commanded lateral force m*a_lat (positive turns towards increasing course)",
+            |m| m.law.lat.f_lat_cmd,
+        )
+        .unit("N");
+        t.real_output(
+            "dF_lat_dchi",
+            "Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)",
+            |m| m.law.lat.df_lat_dchi,
+        )
+        .unit("N/rad");
+        t.real_output(
+            "F_lat_cmd_applied",
+            "Lateral force command used in the first internal step of the last communication step",
+            |m| m.f_lat_cmd_applied,
+        )
+        .unit("N");
+        t.real_output("Omega", "Propeller speed", |m| m.omega())
+            .unit("rad/s");
+        // ---------------------------------------------------------------- outputs: TECS
+        t.real_output(
+            "STE_dot_sp",
+            "TECS specific total energy rate setpoint",
+            |m| m.law.tecs.ste_dot_sp,
+        )
+        .unit("m2/s3");
+        t.real_output(
+            "STE_dot_est",
+            "TECS specific total energy rate estimate (filtered)",
+            |m| m.law.tecs.ste_dot_est,
+        )
+        .unit("m2/s3");
+        t.real_output(
+            "SEB_dot_sp",
+            "TECS specific energy balance rate setpoint",
+            |m| m.law.tecs.seb_dot_sp,
+        )
+        .unit("m2/s3");
+        t.real_output(
+            "SEB_dot_est",
+            "TECS specific energy balance rate estimate",
+            |m| m.law.tecs.seb_dot_est,
+        )
+        .unit("m2/s3");
+        t.real_output("h_dot_sp", "TECS height-rate setpoint", |m| {
+            m.law.tecs.h_dot_sp
+        })
+        .unit("m/s");
+        t.real_output("V_dot_sp", "TECS ground-speed-rate setpoint", |m| {
+            m.law.tecs.v_dot_sp
+        })
+        .unit("m/s2");
+        t.real_output("theta_sp", "TECS pitch setpoint", |m| m.law.tecs.theta_sp)
+            .unit("rad");
+        t.real_output("phi_c", "Commanded roll angle", |m| m.law.lat.phi_c)
+            .unit("rad");
+        t.real_output("underspeed", "TECS under-speed ratio 0..1", |m| {
+            m.law.tecs.underspeed
+        })
+        .unit("1");
+        // ---------------------------------------------------------------- outputs: energy, wind
+        t.real_output(
+            "E_spec",
+            "Specific total energy g*h + |v|^2/2 (ground velocity)",
+            |m| m.e_spec(),
+        )
+        .unit("J/kg");
+        t.real_output("W_thrust", "Specific work of the thrust since t0", |m| {
+            m.x[ix::W_THRUST]
+        })
+        .unit("J/kg");
+        t.real_output(
+            "W_aero",
+            "Specific work of the aerodynamic force (drag) since t0",
+            |m| m.x[ix::W_AERO],
+        )
+        .unit("J/kg");
+        t.real_output("u_g", "Turbulence velocity, body x", |m| m.dryden.gust[0])
+            .unit("m/s");
+        t.real_output("v_g", "Turbulence velocity, body y", |m| m.dryden.gust[1])
+            .unit("m/s");
+        t.real_output("w_g", "Turbulence velocity, body z", |m| m.dryden.gust[2])
+            .unit("m/s");
+        t.real_output(
+            "sigma_u",
+            "Dryden sigma_u = sigma_v at the present height",
+            |m| m.dryden.scales.sigma_u,
+        )
+        .unit("m/s");
+        t.real_output("sigma_w", "Dryden sigma_w at the present height", |m| {
+            m.dryden.scales.sigma_w
+        })
+        .unit("m/s");
+        t.real_output("L_u", "Dryden scale L_u = L_v at the present height", |m| {
+            m.dryden.scales.l_u
+        })
+        .unit("m");
+        t.real_output("L_w", "Dryden scale L_w at the present height", |m| {
+            m.dryden.scales.l_w
+        })
+        .unit("m");
+        t.real_output(
+            "wind_total_x",
+            "Steady wind plus gust along the runway (air velocity)",
+            |m| m.law.wind_ned[0],
+        )
+        .unit("m/s");
+        t.real_output(
+            "wind_total_y",
+            "Steady wind plus gust towards y (air velocity)",
+            |m| m.law.wind_ned[1],
+        )
+        .unit("m/s");
+
+        // ---------------------------------------------------------------- parameters: simulation
+        t.real_parameter(
+            "dt_internal",
+            "Internal RK4 step; each communication step is split into equal sub-steps no longer than this",
+            |m| m.p.dt_internal,
+            |m, v| m.p.dt_internal = v,
+        )
+        .unit("s")
+        .start(0.001)
+        .range(1e-5, 0.02);
+        t.real_parameter(
+            "x0",
+            "Initial position along the runway",
+            |m| m.p.x0,
+            |m, v| m.p.x0 = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_parameter(
+            "y0",
+            "Initial position towards y",
+            |m| m.p.y0,
+            |m, v| m.p.y0 = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_parameter(
+            "h0",
+            "Initial height above the runway",
+            |m| m.p.h0,
+            |m, v| m.p.h0 = v,
+        )
+        .unit("m")
+        .start(15.0);
+        t.real_parameter(
+            "V_k0",
+            "Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)",
+            |m| m.p.v_k0,
+            |m, v| m.p.v_k0 = v,
+        )
+        .unit("m/s")
+        .start(20.0);
+        t.real_parameter("chi0", "Initial course", |m| m.p.chi0, |m, v| m.p.chi0 = v)
+            .unit("rad")
+            .start(0.0);
+        t.real_parameter(
+            "h_crash",
+            "Height below which the aircraft has hit the ground (the step ends with fmi2Discard)",
+            |m| m.p.h_crash,
+            |m, v| m.p.h_crash = v,
+        )
+        .unit("m")
+        .start(-1.0);
+        // ---------------------------------------------------------------- parameters: airframe
+        t.real_parameter("mass", "Aircraft mass", |m| m.p.mass, |m, v| m.p.mass = v)
+            .unit("kg")
+            .start(params::MASS);
+        t.real_parameter(
+            "Jx",
+            "Roll moment of inertia",
+            |m| m.p.jx,
+            |m, v| m.p.jx = v,
+        )
+        .unit("kg.m2")
+        .start(params::JX);
+        t.real_parameter(
+            "Jy",
+            "Pitch moment of inertia",
+            |m| m.p.jy,
+            |m, v| m.p.jy = v,
+        )
+        .unit("kg.m2")
+        .start(params::JY);
+        t.real_parameter("Jz", "Yaw moment of inertia", |m| m.p.jz, |m, v| m.p.jz = v)
+            .unit("kg.m2")
+            .start(params::JZ);
+        t.real_parameter("Jxz", "Product of inertia", |m| m.p.jxz, |m, v| m.p.jxz = v)
+            .unit("kg.m2")
+            .start(params::JXZ);
+        t.real_parameter("S_wing", "Wing area", |m| m.p.s_wing, |m, v| m.p.s_wing = v)
+            .unit("m2")
+            .start(params::S_WING);
+        t.real_parameter("b", "Wing span", |m| m.p.b, |m, v| m.p.b = v)
+            .unit("m")
+            .start(params::B_SPAN);
+        t.real_parameter("c", "Mean aerodynamic chord", |m| m.p.c, |m, v| m.p.c = v)
+            .unit("m")
+            .start(params::C_CHORD);
+        t.real_parameter("rho", "Air density", |m| m.p.rho, |m, v| m.p.rho = v)
+            .unit("kg/m3")
+            .start(params::RHO);
+        t.real_parameter("g", "Gravity", |m| m.p.g, |m, v| m.p.g = v)
+            .unit("m/s2")
+            .start(params::GRAVITY);
+        t.real_parameter(
+            "C_D_p",
+            "Parasitic drag coefficient of the drag polar",
+            |m| m.p.c_d_p,
+            |m, v| m.p.c_d_p = v,
+        )
+        .unit("1")
+        .start(params::C_D_P);
+        t.real_parameter(
+            "C_n_p",
+            "Yaw moment due to roll rate",
+            |m| m.p.c_n_p,
+            |m, v| m.p.c_n_p = v,
+        )
+        .unit("1")
+        .start(params::C_N_P);
+        // ---------------------------------------------------------------- parameters: wind
+        t.real_parameter(
+            "wind_x",
+            "Steady wind (air velocity) along the runway",
+            |m| m.p.wind_x,
+            |m, v| m.p.wind_x = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_parameter(
+            "wind_y",
+            "Steady wind (air velocity) towards y",
+            |m| m.p.wind_y,
+            |m, v| m.p.wind_y = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_parameter(
+            "wind_h",
+            "Steady wind (air velocity) upwards",
+            |m| m.p.wind_h,
+            |m, v| m.p.wind_h = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.integer_parameter(
+            "turbulence",
+            "Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe",
+            |m| m.p.turbulence,
+            |m, v| m.p.turbulence = v,
+        )
+        .start_int(0)
+        .int_range(0, 3);
+        t.integer_parameter(
+            "turb_seed",
+            "Seed of the turbulence random sequence",
+            |m| m.p.turb_seed,
+            |m, v| m.p.turb_seed = v,
+        )
+        .start_int(1);
+        t.real_parameter(
+            "gust_t0",
+            "Start time of the 1-cosine gust",
+            |m| m.p.gust.t0,
+            |m, v| m.p.gust.t0 = v,
+        )
+        .unit("s")
+        .start(5.0);
+        t.real_parameter(
+            "gust_amp",
+            "Amplitude of the 1-cosine gust (0 = off)",
+            |m| m.p.gust.amp,
+            |m, v| m.p.gust.amp = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_parameter(
+            "gust_dir",
+            "Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)",
+            |m| m.p.gust.dir,
+            |m, v| m.p.gust.dir = v,
+        )
+        .unit("rad")
+        .start(std::f64::consts::FRAC_PI_2);
+        t.real_parameter(
+            "gust_t_up",
+            "Ramp-up duration of the gust",
+            |m| m.p.gust.t_up,
+            |m, v| m.p.gust.t_up = v,
+        )
+        .unit("s")
+        .start(2.0)
+        .min(0.0);
+        t.real_parameter(
+            "gust_t_hold",
+            "Hold duration of the gust",
+            |m| m.p.gust.t_hold,
+            |m, v| m.p.gust.t_hold = v,
+        )
+        .unit("s")
+        .start(3.0)
+        .min(0.0);
+        t.real_parameter(
+            "gust_t_down",
+            "Ramp-down duration of the gust",
+            |m| m.p.gust.t_down,
+            |m, v| m.p.gust.t_down = v,
+        )
+        .unit("s")
+        .start(2.0)
+        .min(0.0);
+        // ---------------------------------------------------------------- parameters: TECS (PX4 names)
+        macro_rules! tecs_par {
+            ($name:literal, $desc:literal, $field:ident, $unit:literal, $start:expr) => {
+                t.real_parameter(
+                    $name,
+                    $desc,
+                    |m| m.p.tecs.$field,
+                    |m, v| m.p.tecs.$field = v,
+                )
+                .unit($unit)
+                .start($start);
+            };
+        }
+        tecs_par!(
+            "FW_T_CLMB_MAX",
+            "TECS maximum climb rate",
+            clmb_max,
+            "m/s",
+            5.0
+        );
+        tecs_par!(
+            "FW_T_SINK_MIN",
+            "TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)",
+            sink_min,
+            "m/s",
+            4.0
+        );
+        tecs_par!(
+            "FW_T_SINK_MAX",
+            "TECS maximum sink rate",
+            sink_max,
+            "m/s",
+            5.0
+        );
+        tecs_par!(
+            "FW_T_ALT_TC",
+            "TECS altitude time constant",
+            alt_tc,
+            "s",
+            3.0
+        );
+        tecs_par!(
+            "FW_T_TAS_TC",
+            "TECS speed time constant (applied to ground speed)",
+            tas_tc,
+            "s",
+            2.0
+        );
+        tecs_par!(
+            "FW_T_HRATE_FF",
+            "TECS height-rate feed-forward",
+            hrate_ff,
+            "1",
+            0.8
+        );
+        tecs_par!(
+            "FW_T_STE_R_TC",
+            "TECS total energy rate estimate filter time constant",
+            ste_r_tc,
+            "s",
+            0.4
+        );
+        tecs_par!(
+            "FW_T_SPD_R_TC",
+            "Speed-rate estimate filter time constant (stands in for PX4's airspeed filter)",
+            spd_r_tc,
+            "s",
+            0.05
+        );
+        tecs_par!(
+            "FW_T_THR_DAMP",
+            "TECS thrust damping gain",
+            thr_damp,
+            "1",
+            0.5
+        );
+        tecs_par!(
+            "FW_T_I_GAIN_THR",
+            "TECS thrust integrator gain",
+            i_gain_thr,
+            "1/s",
+            0.3
+        );
+        tecs_par!(
+            "FW_T_I_GAIN_PIT",
+            "TECS pitch integrator gain",
+            i_gain_pit,
+            "1/s",
+            0.3
+        );
+        tecs_par!(
+            "FW_T_PTCH_DAMP",
+            "TECS pitch damping gain",
+            ptch_damp,
+            "1",
+            0.3
+        );
+        tecs_par!(
+            "FW_T_SPDWEIGHT",
+            "TECS speed weight (0 height only, 1 balanced, 2 speed only)",
+            spdweight,
+            "1",
+            1.0
+        );
+        tecs_par!(
+            "FW_T_SEB_R_FF",
+            "TECS energy balance rate feed-forward gain",
+            seb_r_ff,
+            "1",
+            1.0
+        );
+        tecs_par!(
+            "FW_T_VERT_ACC",
+            "TECS vertical acceleration limit (pitch setpoint rate limit)",
+            vert_acc,
+            "m/s2",
+            7.0
+        );
+        tecs_par!(
+            "FW_T_CLMB_R_SP",
+            "Climb rate of the altitude reference",
+            clmb_r_sp,
+            "m/s",
+            3.0
+        );
+        tecs_par!(
+            "FW_T_SINK_R_SP",
+            "Sink rate of the altitude reference",
+            sink_r_sp,
+            "m/s",
+            2.0
+        );
+        tecs_par!(
+            "FW_P_LIM_MIN",
+            "Minimum pitch setpoint",
+            p_lim_min,
+            "rad",
+            -20.0 * DEG
+        );
+        tecs_par!(
+            "FW_P_LIM_MAX",
+            "Maximum pitch setpoint",
+            p_lim_max,
+            "rad",
+            20.0 * DEG
+        );
+        tecs_par!("FW_AIRSPD_MIN", "Minimum airspeed", airspd_min, "m/s", 17.0);
+        tecs_par!("FW_AIRSPD_MAX", "Maximum airspeed", airspd_max, "m/s", 26.0);
+        tecs_par!(
+            "FW_AIRSPD_TRIM",
+            "Trim airspeed (sets the under-speed band, 15 %)",
+            airspd_trim,
+            "m/s",
+            20.0
+        );
+        tecs_par!(
+            "FW_T_I_THR_MAX",
+            "Bound of the TECS thrust integrator",
+            i_thr_max,
+            "N",
+            20.0
+        );
+        tecs_par!(
+            "kp_theta",
+            "Pitch loop proportional gain (negative: positive elevator pitches down)",
+            kp_theta,
+            "1",
+            -3.0
+        );
+        tecs_par!("kd_theta", "Pitch loop rate gain", kd_theta, "s", -0.52);
+        tecs_par!("delta_e_max", "Elevator limit", de_max, "rad", 30.0 * DEG);
+        t.boolean_parameter(
+            "thrust_hold",
+            "Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active",
+            |m| m.p.thrust_hold,
+            |m, v| m.p.thrust_hold = v,
+        )
+        .start_bool(false);
+        // ---------------------------------------------------------------- parameters: lateral
+        macro_rules! lat_par {
+            ($name:literal, $desc:literal, $field:ident, $unit:literal, $start:expr) => {
+                t.real_parameter($name, $desc, |m| m.p.lat.$field, |m, v| m.p.lat.$field = v)
+                    .unit($unit)
+                    .start($start);
+            };
+        }
+        lat_par!("kp_chi", "Course loop proportional gain", kp_chi, "1", 2.0);
+        lat_par!("ki_chi", "Course loop integral gain", ki_chi, "1/s", 0.5);
+        lat_par!("phi_max", "Roll limit", phi_max, "rad", 30.0 * DEG);
+        lat_par!("kp_phi", "Roll loop proportional gain", kp_phi, "1", 1.5);
+        lat_par!("ki_phi", "Roll loop integral gain", ki_phi, "1/s", 0.0);
+        lat_par!("kd_phi", "Roll loop rate gain", kd_phi, "s", 0.05);
+        lat_par!("delta_a_max", "Aileron limit", da_max, "rad", 45.0 * DEG);
+        lat_par!(
+            "k_bank_prot",
+            "Bank-angle protection: extra roll-loop stiffness beyond phi_max",
+            k_bank_prot,
+            "1",
+            10.0
+        );
+        lat_par!(
+            "roll_rate_max",
+            "Rate limit of the bank command",
+            roll_rate_max,
+            "rad/s",
+            45.0 * DEG
+        );
+        lat_par!(
+            "k_yaw_damper",
+            "Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)",
+            k_yd,
+            "s",
+            0.0
+        );
+        lat_par!(
+            "tau_yaw_washout",
+            "Yaw damper washout time constant",
+            tau_yd,
+            "s",
+            1.0
+        );
+        lat_par!("delta_r_max", "Rudder limit", dr_max, "rad", 30.0 * DEG);
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.p.tecs.derive();
+        let p = self.p.clone();
+        // ---- parameters
+        for (n, v, u) in [
+            ("x0", p.x0, "m"),
+            ("y0", p.y0, "m"),
+            ("h0", p.h0, "m"),
+            ("chi0", p.chi0, "rad"),
+            ("C_n_p", p.c_n_p, "1"),
+            ("wind_x", p.wind_x, "m/s"),
+            ("wind_y", p.wind_y, "m/s"),
+            ("wind_h", p.wind_h, "m/s"),
+            ("gust_t0", p.gust.t0, "s"),
+            ("gust_amp", p.gust.amp, "m/s"),
+            ("gust_dir", p.gust.dir, "rad"),
+            ("h_crash", p.h_crash, "m"),
+        ] {
+            check_finite(n, v, u)?;
+        }
+        for (n, v) in [
+            ("gust_t_up", p.gust.t_up),
+            ("gust_t_hold", p.gust.t_hold),
+            ("gust_t_down", p.gust.t_down),
+        ] {
+            check_nonneg(n, v, "s")?;
+        }
+        check_pos("V_k0", p.v_k0, "m/s")?;
+        if p.h0 <= p.h_crash {
+            return Err(ModelError::new(format!(
+                "parameter h0 = {} m must be above h_crash = {} m",
+                p.h0, p.h_crash
+            )));
+        }
+        if !(0..=3).contains(&p.turbulence) {
+            return Err(ModelError::new(format!(
+                "parameter turbulence = {} must be 0 (none), 1 (light), 2 (moderate) or 3 (severe)",
+                p.turbulence
+            )));
+        }
+        let af = self.airframe();
+        af.validate().map_err(ModelError::new)?;
+        self.validate_controllers()?;
+        let prop = Propulsion::new(&af);
+        let table = TrimTable::new(&af).map_err(ModelError::new)?;
+
+        // ---- trim at the initial speed, course and wind
+        let wind_steady = [p.wind_x, p.wind_y, -p.wind_h];
+        let gn = p.gust.ned(start_time);
+        let wind0 = [
+            wind_steady[0] + gn[0],
+            wind_steady[1] + gn[1],
+            wind_steady[2] + gn[2],
+        ];
+        let ft = trim::full_trim(&af, &prop, &table, p.v_k0, p.chi0, wind0).map_err(|e| {
+            ModelError::new(format!(
+                "parameter V_k0 = {} m/s (with wind {:?} m/s): {e}",
+                p.v_k0, wind0
+            ))
+        })?;
+        let tp = &p.tecs;
+        if ft.va < tp.airspd_min || ft.va > tp.airspd_max {
+            return Err(ModelError::new(format!(
+                "parameter V_k0 = {} m/s gives an initial airspeed of {:.2} m/s, outside the envelope [{}, {}] m/s (FW_AIRSPD_MIN, FW_AIRSPD_MAX)",
+                p.v_k0, ft.va, tp.airspd_min, tp.airspd_max
+            )));
+        }
+        if ft.act.surfaces.de.abs() > tp.de_max || ft.act.surfaces.da.abs() > p.lat.da_max {
+            return Err(ModelError::new(format!(
+                "parameter V_k0 = {} m/s: the trim needs elevator {:.3} rad and aileron {:.3} rad, beyond delta_e_max / delta_a_max",
+                p.v_k0, ft.act.surfaces.de, ft.act.surfaces.da
+            )));
+        }
+        if !(0.0..=1.0).contains(&ft.act.delta_t) {
+            return Err(ModelError::new(format!(
+                "parameter V_k0 = {} m/s: the trim needs throttle {:.3}, outside 0..1",
+                p.v_k0, ft.act.delta_t
+            )));
+        }
+
+        // ---- state
+        let mut x = ft.x;
+        x[ix::PN] = p.x0;
+        x[ix::PE] = p.y0;
+        x[ix::PD] = -p.h0;
+        self.af = af;
+        self.prop = prop;
+        self.table = table;
+        self.x = x;
+        self.t = start_time;
+        self.wind_steady = wind_steady;
+        self.dryden = Dryden::new(p.turb_seed as i64 as u64, p.turbulence, p.h0);
+        // Trim is solved in the mean wind; the turbulence sample at t0 is not part of it.
+        let turb0 = self.dryden.gust;
+        self.dryden.gust = [0.0; 3];
+        self.gains_dt = f64::NAN;
+
+        // ---- controllers: initial states that reproduce the trim actuators exactly
+        self.t_hold = ft.thrust;
+        self.tecs = TecsState {
+            h_ref: p.h0,
+            theta_sp_prev: ft.theta,
+            ..Default::default()
+        };
+        self.lat = LateralState {
+            a_lat_trim: self.af.g * ft.phi.tan(),
+            phi_c_prev: ft.phi,
+            tan_phi_max: p.lat.phi_max.tan(),
+            da_trim: ft.act.surfaces.da,
+            ..Default::default()
+        };
+        let dt = p.dt_internal;
+        // Evaluate with the trim's own speed and course as commands (V_dot_sp = 0, e_chi = 0).
+        self.evaluate_law(dt, p.v_k0, p.chi0, p.h0);
+        let (vk0, chi_0) = (self.law.meas.v_k, self.law.chi);
+        self.evaluate_law(dt, vk0, chi_0, p.h0);
+        // Thrust: the integrator takes the difference between the full and the level-table trim.
+        self.tecs.i_thr = ft.thrust - self.law.tecs.t_cmd;
+        // Pitch: the setpoint that gives the trim elevator through the pitch loop.
+        let theta_needed =
+            ft.theta + (ft.act.surfaces.de - self.law.meas.trim_turn.de) / tp.kp_theta;
+        self.tecs.i_pitch = theta_needed - self.law.tecs.theta_sp_unc;
+        self.tecs.theta_sp_prev = theta_needed;
+        self.evaluate_law(dt, vk0, chi_0, p.h0);
+        let (de_err, t_err, da_err) = (
+            (self.law.act.surfaces.de - ft.act.surfaces.de).abs(),
+            (self.law.tecs.t_cmd - ft.thrust).abs(),
+            (self.law.act.surfaces.da - ft.act.surfaces.da).abs(),
+        );
+        if de_err > 1e-9 || t_err > 1e-7 || da_err > 1e-9 {
+            return Err(ModelError::new(format!(
+                "controllers cannot hold the initial trim (elevator error {de_err:.2e} rad, thrust error {t_err:.2e} N, aileron error {da_err:.2e} rad); check the TECS limits"
+            )));
+        }
+        self.trim_thrust = ft.thrust;
+        self.trim_residual = ft.residual;
+        self.dryden.gust = turb0;
+
+        // ---- present law for the actual inputs
+        self.refresh_law(dt);
+        self.t_cmd_applied = self.law.tecs.t_cmd;
+        self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
+        self.inputs_written = true;
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn max_step(&self) -> f64 {
+        self.p.dt_internal
+    }
+
+    fn begin_step(&mut self, _t: f64, _h: f64) {
+        // The first internal step of every communication step records the applied effort.
+        self.inputs_written = true;
+    }
+
+    fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
+        if !self.initialized {
+            return Err(ModelError::new("step before initialization"));
+        }
+        if self.law_stale || dt != self.law_dt {
+            self.refresh_law(dt);
+        }
+        if self.inputs_written {
+            self.t_cmd_applied = self.law.tecs.t_cmd;
+            self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
+            self.inputs_written = false;
+        }
+        self.gains_for(dt);
+        let law = self.law;
+        // New turbulence sample for this step (zero-order hold over the RK4 stages).
+        let turb = if self.dryden.intensity > 0 {
+            self.dryden.step(dt, law.meas.v_a, law.meas.h)
+        } else {
+            [0.0; 3]
+        };
+        let x0 = self.x;
+        let (af, prop, gust, ws) = (&self.af, &self.prop, &self.p.gust, self.wind_steady);
+        let act = law.act;
+        let mut air_ref = None;
+        let k1 = rk4(t, &mut self.x, dt, |ts, xs, dx| {
+            let gn = gust.ned(ts);
+            let w = [ws[0] + gn[0], ws[1] + gn[1], ws[2] + gn[2]];
+            derivative_near(af, prop, xs, &act, w, turb, dx, &mut air_ref);
+        });
+        normalize_quaternion(&mut self.x);
+
+        // Measurements at the step start for the filters (RK4's first stage = accelerometer).
+        let a = inertial_acceleration(&x0, &k1);
+        let m = &law.meas;
+        let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
+        let ste_dot_raw = m.g * m.h_dot + m.v_k * v_dot_raw;
+        tecs::update(
+            &self.p.tecs,
+            &mut self.tecs,
+            &law.tecs,
+            m,
+            self.p.thrust_hold,
+            v_dot_raw,
+            ste_dot_raw,
+            self.k_ste,
+            self.k_v,
+            dt,
+        );
+        lateral::update(
+            &self.p.lat,
+            &mut self.lat,
+            &law.lat,
+            law.phi,
+            x0[ix::R],
+            self.af.g,
+            self.k_wash,
+            dt,
+        );
+        self.t = t + dt;
+
+        if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::new(format!(
+                "state {i} of the aircraft became non-finite at t = {}",
+                self.t
+            )));
+        }
+        self.refresh_law(dt);
+        let h = -self.x[ix::PD];
+        if h < self.p.h_crash {
+            return Ok(StepOutcome::Terminate(format!(
+                "aircraft hit the ground at t = {:.3} s: h = {:.2} m below h_crash = {} m (x = {:.1} m, y = {:.1} m, V_k = {:.1} m/s)",
+                self.t,
+                h,
+                self.p.h_crash,
+                self.x[ix::PN],
+                self.x[ix::PE],
+                self.law.meas.v_k
+            )));
+        }
+        Ok(StepOutcome::Continue)
+    }
+
+    fn calculate(&mut self, _t: f64) {
+        if self.initialized && self.law_stale {
+            let dt = self.law_dt;
+            self.refresh_law(dt);
+        }
+    }
+}
+
+fmi2_export::export_fmu!(Aircraft);

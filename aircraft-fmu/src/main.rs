@@ -1,0 +1,4 @@
+//! Packaging and description tool of the Aircraft FMU (`xml`, `guid`, `package`, `check`).
+fn main() {
+    fmi2_export::tool::main::<aircraft_fmu::Aircraft>()
+}

@@ -1,0 +1,435 @@
+//! Wind: a steady vector, Dryden turbulence (MIL-F-8785C, low altitude) and a 1-cosine discrete gust
+//! (reference note section 4). All act on the aircraft through the air-relative velocity
+//! `v_air = v_body - R^T (w_steady + w_gust) - turbulence_body` (reference 1.3).
+//!
+//! Wind vectors are the velocity of the air mass in the runway frame: components along `x`, `y` and up
+//! (a headwind on a runway-aligned approach is `wind_x < 0`).
+//!
+//! ## Turbulence discretisation
+//! The Dryden shaping filters (reference 4.1, body axes, `a = V_a / L`)
+//! `H_u = sigma_u sqrt(2 V/(pi L_u)) / (s + a_u)`,
+//! `H_v,w = sigma sqrt(3 V/(pi L)) (s + a/sqrt 3) / (s + a)^2`
+//! are discretised *exactly* for the internal step `T` (reference 4.2), so standard deviation and
+//! autocorrelation at the sample instants equal those of the continuous model for any `T`:
+//!
+//! - `u`: first-order Gauss-Markov `z' = e^{-aT} z + sqrt(1 - e^{-2aT}) eta`, `u_g = sigma_u z`.
+//! - `v`, `w`: the second-order shape is the cascade of two first-order stages `x1 = n/(s+a)`,
+//!   `x2 = x1/(s+a)`, output `sigma sqrt(3a) (x1 - a(1 - 1/sqrt 3) x2)`. In coordinates scaled to unit
+//!   stationary variance, `z1 = sqrt(2a) x1`, `z2 = 2 a^{3/2} x2` (stationary correlation `1/sqrt 2` for
+//!   every `a`), the exact transition is `z1' = e^{-aT} z1`, `z2' = e^{-aT}(z2 + sqrt 2 aT z1)` and the
+//!   exact process-noise covariance with `x = 2aT` is
+//!   `[[g0, g1/sqrt 2], [g1/sqrt 2, g2]]`, `g_n(x) = 1 - e^{-x} sum_{k<=n} x^k/k!`, sampled through its
+//!   Cholesky factor. The output is `sigma (sqrt(3/2) z1 - (sqrt 3 - 1)/2 z2)` (unit variance times sigma).
+//!
+//! The Dryden transfer functions, as printed, give variance `sigma^2 / pi` for unit-intensity white
+//! noise; the scaling above gives variance `sigma^2` exactly, which is what the spectra specify. The
+//! autocorrelations are `e^{-a tau}` (`u`) and `(1 - a tau/2) e^{-a tau}` (`v`, `w`): at the lag
+//! `tau = L/V` they are `e^-1` and `e^-1 / 2`.
+//!
+//! Scales and intensities (MIL-F-8785C low altitude as in JSBSim, reference 4.1; `h` in ft clipped to
+//! [10, 1000]): `L_w = h`, `L_u = L_v = h / (0.177 + 0.000823 h)^1.2`, `sigma_w = 0.1 W20`,
+//! `sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4`, `W20` = 15 / 30 / 45 kt for light / moderate
+//! / severe. Above 1000 ft the 1000 ft values are used (the medium-altitude blend is not modelled).
+//! The filters use the current airspeed, floored at 5 m/s (frozen-turbulence assumption).
+
+use crate::kinematics::V3;
+use fmi2_export::rng::Rng;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
+
+const FT: f64 = 0.3048;
+const KT: f64 = 1852.0 / 3600.0;
+/// Airspeed floor of the shaping filters, m/s.
+pub const VA_FLOOR: f64 = 5.0;
+
+/// Turbulence scales and intensities at one altitude.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct DrydenScales {
+    /// m/s
+    pub sigma_u: f64,
+    pub sigma_v: f64,
+    pub sigma_w: f64,
+    /// m
+    pub l_u: f64,
+    pub l_v: f64,
+    pub l_w: f64,
+}
+
+/// `W20` (wind speed at 20 ft) of intensity 0..=3 (none, light, moderate, severe), m/s.
+pub fn w20(intensity: i32) -> f64 {
+    match intensity {
+        1 => 15.0 * KT,
+        2 => 30.0 * KT,
+        3 => 45.0 * KT,
+        _ => 0.0,
+    }
+}
+
+/// MIL-F-8785C low-altitude scales at height `h` (m above the runway).
+pub fn low_altitude_scales(h: f64, intensity: i32) -> DrydenScales {
+    let h_ft = (h / FT).clamp(10.0, 1000.0);
+    let base = 0.177 + 0.000823 * h_ft;
+    let lnb = base.ln();
+    let l_uv = h_ft / (1.2 * lnb).exp() * FT;
+    let sigma_w = 0.1 * w20(intensity);
+    let sigma_uv = sigma_w / (0.4 * lnb).exp();
+    DrydenScales {
+        sigma_u: sigma_uv,
+        sigma_v: sigma_uv,
+        sigma_w,
+        l_u: l_uv,
+        l_v: l_uv,
+        l_w: h_ft * FT,
+    }
+}
+
+/// `g_n(x) = 1 - e^{-x} sum_{k=0}^{n} x^k / k!`, accurate for small `x` (series `e^{-x} sum_{k>n}`).
+pub fn g_n(n: u32, x: f64) -> f64 {
+    if x > 0.5 {
+        let mut term = 1.0;
+        let mut s = 1.0;
+        for k in 1..=n {
+            term *= x / k as f64;
+            s += term;
+        }
+        1.0 - (-x).exp() * s
+    } else {
+        // First term x^{n+1}/(n+1)!.
+        let mut term = 1.0;
+        for k in 1..=(n + 1) {
+            term *= x / k as f64;
+        }
+        let mut s = 0.0;
+        let mut k = n + 1;
+        while k < n + 25 {
+            s += term;
+            k += 1;
+            term *= x / k as f64;
+        }
+        (-x).exp() * s
+    }
+}
+
+/// Exact one-step update of a unit-variance first-order Gauss-Markov state.
+#[inline]
+pub fn gm1_step(z: &mut f64, a: f64, dt: f64, eta: f64) {
+    let phi = (-a * dt).exp();
+    let q = (-(-2.0 * a * dt).exp_m1()).max(0.0).sqrt();
+    *z = phi * *z + q * eta;
+}
+
+/// Exact one-step update of the scaled second-order Dryden state (module docs).
+#[inline]
+pub fn gm2_step(z: &mut [f64; 2], a: f64, dt: f64, eta1: f64, eta2: f64) {
+    let at = a * dt;
+    let x = 2.0 * at;
+    let e = (-at).exp();
+    let g0 = g_n(0, x);
+    let g1 = g_n(1, x);
+    let g2 = g_n(2, x);
+    let l11 = g0.max(0.0).sqrt();
+    let l21 = if l11 > 0.0 {
+        g1 * FRAC_1_SQRT_2 / l11
+    } else {
+        0.0
+    };
+    let l22 = (g2 - l21 * l21).max(0.0).sqrt();
+    let z1 = z[0];
+    z[0] = e * z1 + l11 * eta1;
+    z[1] = e * (z[1] + SQRT_2 * at * z1) + l21 * eta1 + l22 * eta2;
+}
+
+/// Output of the scaled second-order state, unit variance.
+#[inline]
+pub fn gm2_output(z: &[f64; 2]) -> f64 {
+    (1.5f64).sqrt() * z[0] - 0.5 * (3f64.sqrt() - 1.0) * z[1]
+}
+
+/// Dryden turbulence generator: state, seeded RNG and the last body-axis sample (held over a step).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Dryden {
+    pub intensity: i32,
+    z_u: f64,
+    z_v: [f64; 2],
+    z_w: [f64; 2],
+    rng: Rng,
+    /// Body-axis turbulence velocity `(u_g, v_g, w_g)` of the last update, m/s.
+    pub gust: V3,
+    /// Scales used in the last update.
+    pub scales: DrydenScales,
+}
+
+impl Dryden {
+    /// A generator with its filter states drawn from the stationary distribution (so statistics hold
+    /// from t = 0), evaluated at height `h`.
+    pub fn new(seed: u64, intensity: i32, h: f64) -> Self {
+        let mut d = Dryden {
+            intensity,
+            rng: Rng::new(seed),
+            ..Default::default()
+        };
+        if intensity > 0 {
+            d.z_u = d.rng.normal();
+            for z in [&mut d.z_v, &mut d.z_w] {
+                let (n1, n2) = (d.rng.normal(), d.rng.normal());
+                z[0] = n1;
+                z[1] = FRAC_1_SQRT_2 * n1 + FRAC_1_SQRT_2 * n2;
+            }
+            d.scales = low_altitude_scales(h, intensity);
+            d.gust = d.output();
+        }
+        d
+    }
+
+    fn output(&self) -> V3 {
+        let s = &self.scales;
+        [
+            s.sigma_u * self.z_u,
+            s.sigma_v * gm2_output(&self.z_v),
+            s.sigma_w * gm2_output(&self.z_w),
+        ]
+    }
+
+    /// Advance by `dt` at airspeed `va` and height `h`; returns the new body-axis sample.
+    pub fn step(&mut self, dt: f64, va: f64, h: f64) -> V3 {
+        if self.intensity <= 0 {
+            return [0.0; 3];
+        }
+        self.scales = low_altitude_scales(h, self.intensity);
+        self.advance(dt, va);
+        self.gust
+    }
+
+    /// Advance with the current scales kept (used by the statistics tests at a fixed altitude).
+    pub fn advance(&mut self, dt: f64, va: f64) -> V3 {
+        let v = va.max(VA_FLOOR);
+        let s = self.scales;
+        let eta = self.rng.normal();
+        gm1_step(&mut self.z_u, v / s.l_u, dt, eta);
+        let (e1, e2) = (self.rng.normal(), self.rng.normal());
+        gm2_step(&mut self.z_v, v / s.l_v, dt, e1, e2);
+        let (e1, e2) = (self.rng.normal(), self.rng.normal());
+        gm2_step(&mut self.z_w, v / s.l_w, dt, e1, e2);
+        self.gust = self.output();
+        self.gust
+    }
+}
+
+/// 1-cosine discrete gust with ramp-up, hold and ramp-down (reference 4.3, JSBSim's time form).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Gust {
+    /// Start time, s.
+    pub t0: f64,
+    /// Amplitude `V_m`, m/s (0 disables the gust).
+    pub amp: f64,
+    /// Direction of the air motion, from the runway axis towards `y`, rad (pi/2 = crosswind to the right).
+    pub dir: f64,
+    /// Ramp-up, hold and ramp-down durations, s.
+    pub t_up: f64,
+    pub t_hold: f64,
+    pub t_down: f64,
+}
+
+impl Gust {
+    /// Gust speed at time `t`, m/s.
+    pub fn magnitude(&self, t: f64) -> f64 {
+        if self.amp == 0.0 {
+            return 0.0;
+        }
+        let mut tau = t - self.t0;
+        if tau < 0.0 {
+            return 0.0;
+        }
+        if tau < self.t_up {
+            return self.amp * 0.5 * (1.0 - (PI * tau / self.t_up).cos());
+        }
+        tau -= self.t_up;
+        if tau < self.t_hold {
+            return self.amp;
+        }
+        tau -= self.t_hold;
+        if tau < self.t_down {
+            return self.amp * 0.5 * (1.0 + (PI * tau / self.t_down).cos());
+        }
+        0.0
+    }
+
+    /// Gust velocity in NED at time `t`, m/s.
+    #[inline]
+    pub fn ned(&self, t: f64) -> V3 {
+        let m = self.magnitude(t);
+        if m == 0.0 {
+            return [0.0; 3];
+        }
+        [m * self.dir.cos(), m * self.dir.sin(), 0.0]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn low_altitude_scales_match_reference_check_values() {
+        // Reference 4.1: at 50 m, L_u = 202 m, L_w = 50 m, light: sigma_w = 0.77, sigma_u = 1.23 m/s.
+        let s = low_altitude_scales(50.0, 1);
+        assert!((s.l_u - 202.0).abs() < 1.0, "{}", s.l_u);
+        assert!((s.l_w - 50.0).abs() < 1e-9);
+        assert!((s.sigma_w - 0.772).abs() < 0.002);
+        assert!((s.sigma_u - 1.23).abs() < 0.01);
+        // At 10 m: L_u = 67 m, L_w = 10 m, sigma_u = 1.46 m/s.
+        let s = low_altitude_scales(10.0, 1);
+        assert!((s.l_u - 67.0).abs() < 1.0 && (s.l_w - 10.0).abs() < 1e-9);
+        assert!((s.sigma_u - 1.46).abs() < 0.01);
+        assert_eq!(low_altitude_scales(30.0, 0).sigma_u, 0.0);
+        // Moderate and severe scale sigma by 2 and 3.
+        let (l, m, sv) = (
+            low_altitude_scales(30.0, 1),
+            low_altitude_scales(30.0, 2),
+            low_altitude_scales(30.0, 3),
+        );
+        assert!((m.sigma_w / l.sigma_w - 2.0).abs() < 1e-12);
+        assert!((sv.sigma_u / l.sigma_u - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn g_n_series_and_direct_forms_agree() {
+        for n in 0..3 {
+            for &x in &[1e-6, 1e-3, 0.1, 0.49, 0.5, 0.51, 2.0, 10.0] {
+                let direct = {
+                    let mut term = 1.0;
+                    let mut s = 1.0;
+                    for k in 1..=n {
+                        term *= x / k as f64;
+                        s += term;
+                    }
+                    1.0 - (-x).exp() * s
+                };
+                let g = g_n(n, x);
+                // The direct form loses digits for small x; compare relative where it is reliable.
+                if x >= 0.1 {
+                    assert!(
+                        (g - direct).abs() <= 1e-12 * g.abs().max(1e-300) * 1e3,
+                        "{n} {x}"
+                    );
+                }
+                // Leading term x^{n+1}/(n+1)! for small x.
+                if x <= 1e-3 {
+                    let fact: f64 = (1..=(n + 1)).map(|k| k as f64).product();
+                    let lead = x.powi(n as i32 + 1) / fact;
+                    assert!((g / lead - 1.0).abs() < 2.0 * x, "{n} {x}");
+                }
+            }
+        }
+    }
+
+    /// Long-run statistics of the discretised filters at a fixed airspeed and scale: standard deviations
+    /// and the normalised autocorrelation at lag L/V against the continuous model, at a fine and at a
+    /// coarse step (the discretisation is exact at any step).
+    fn statistics(dt: f64, n: usize, seed: u64) -> ([f64; 3], [f64; 3]) {
+        let mut d = Dryden::new(seed, 2, 30.0);
+        let s = d.scales;
+        let va = 20.0;
+        let lags = [
+            (s.l_u / va / dt).round() as usize,
+            (s.l_v / va / dt).round() as usize,
+            (s.l_w / va / dt).round() as usize,
+        ];
+        let maxlag = *lags.iter().max().unwrap();
+        let mut ring = vec![[0.0f64; 3]; maxlag + 1];
+        let (mut sum2, mut sumlag, mut cnt) = ([0.0f64; 3], [0.0f64; 3], [0usize; 3]);
+        for k in 0..n {
+            let g = d.advance(dt, va);
+            ring[k % (maxlag + 1)] = g;
+            for c in 0..3 {
+                sum2[c] += g[c] * g[c];
+                if k >= lags[c] {
+                    let old = ring[(k - lags[c]) % (maxlag + 1)][c];
+                    sumlag[c] += g[c] * old;
+                    cnt[c] += 1;
+                }
+            }
+        }
+        let sig = [s.sigma_u, s.sigma_v, s.sigma_w];
+        let mut std = [0.0; 3];
+        let mut rho = [0.0; 3];
+        for c in 0..3 {
+            let var = sum2[c] / n as f64;
+            std[c] = var.sqrt() / sig[c];
+            rho[c] = sumlag[c] / cnt[c] as f64 / var;
+        }
+        (std, rho)
+    }
+
+    #[test]
+    fn turbulence_statistics_match_the_continuous_model_at_fine_and_coarse_steps() {
+        let e1 = (-1.0f64).exp();
+        // Continuous model at lag L/V: u e^-1, v and w e^-1 / 2.
+        let want_rho = [e1, 0.5 * e1, 0.5 * e1];
+        // Fine step 10 ms over 1e5 s of turbulence (L_u/V = 7.6 s, so about 6500 correlation times).
+        let (std, rho) = statistics(0.01, 10_000_000, 11);
+        for c in 0..3 {
+            assert!(
+                (std[c] - 1.0).abs() < 0.05,
+                "channel {c}: std/sigma = {}",
+                std[c]
+            );
+            assert!(
+                (rho[c] - want_rho[c]).abs() < 0.03,
+                "channel {c}: rho = {}",
+                rho[c]
+            );
+        }
+        // Coarse step 0.25 s: exact discretisation keeps the same statistics.
+        let (std, rho) = statistics(0.25, 2_000_000, 12);
+        for c in 0..3 {
+            assert!(
+                (std[c] - 1.0).abs() < 0.05,
+                "coarse channel {c}: {}",
+                std[c]
+            );
+            assert!(
+                (rho[c] - want_rho[c]).abs() < 0.03,
+                "coarse channel {c}: {}",
+                rho[c]
+            );
+        }
+    }
+
+    #[test]
+    fn same_seed_same_sequence() {
+        let mut a = Dryden::new(5, 3, 20.0);
+        let mut b = Dryden::new(5, 3, 20.0);
+        let mut c = Dryden::new(6, 3, 20.0);
+        let mut differs = false;
+        for _ in 0..1000 {
+            let (ga, gb, gc) = (
+                a.step(0.001, 20.0, 20.0),
+                b.step(0.001, 20.0, 20.0),
+                c.step(0.001, 20.0, 20.0),
+            );
+            assert_eq!(ga, gb);
+            differs |= ga != gc;
+        }
+        assert!(differs);
+    }
+
+    #[test]
+    fn one_minus_cosine_gust_profile() {
+        let g = Gust {
+            t0: 5.0,
+            amp: 5.0,
+            dir: std::f64::consts::FRAC_PI_2,
+            t_up: 2.0,
+            t_hold: 3.0,
+            t_down: 2.0,
+        };
+        assert_eq!(g.magnitude(4.99), 0.0);
+        assert!((g.magnitude(6.0) - 2.5).abs() < 1e-12);
+        assert_eq!(g.magnitude(8.0), 5.0);
+        assert!((g.magnitude(11.0) - 2.5).abs() < 1e-12);
+        assert_eq!(g.magnitude(12.0), 0.0);
+        let v = g.ned(8.0);
+        assert!(v[0].abs() < 1e-12 && (v[1] - 5.0).abs() < 1e-12 && v[2] == 0.0);
+    }
+}

@@ -1,0 +1,133 @@
+//! The effort model of the aircraft's energy port (reference 5.8, finding 3): `dT_cmd_dV` and
+//! `dF_lat_dchi` against finite differences of the FMU itself (FMU state save/restore), and the
+//! prediction `T_cmd + dT_cmd_dV (V' - V)` against the thrust command actually applied in the first
+//! internal step of the next `fmi2DoStep` (`T_cmd_applied`; likewise `F_lat_cmd_applied`).
+
+mod common;
+use common::*;
+use fmi2_export::Status;
+
+const H: f64 = 0.01;
+
+/// Drive the aircraft into a non-trivial state: accelerating, climbing and turning.
+fn busy_aircraft() -> Inst {
+    let mut inst = init_with(&[]);
+    run(&mut inst, 6.0, H, |t, i| {
+        if t >= 1.0 {
+            i.set("V_k_des", 21.5);
+            i.set("h_des", 18.0);
+            i.set("chi_des", 0.3);
+        }
+    });
+    inst
+}
+
+/// Central difference of output `out` with respect to input `inp` at the present state, through the
+/// FMU (write, read with the layer's lazy recalculation, restore).
+fn fd(inst: &mut Inst, inp: &str, out: &str, delta: f64) -> f64 {
+    let snap = inst.save_state();
+    let v0 = inst.get(inp);
+    assert_eq!(inst.set(inp, v0 + delta), Status::Ok);
+    let up = inst.get(out);
+    assert_eq!(inst.set(inp, v0 - delta), Status::Ok);
+    let dn = inst.get(out);
+    assert_eq!(inst.restore_state(&snap), Status::Ok);
+    (up - dn) / (2.0 * delta)
+}
+
+#[test]
+fn thrust_and_lateral_slopes_match_finite_differences_of_the_fmu() {
+    let mut inst = busy_aircraft();
+    let mut worst_t: f64 = 0.0;
+    let mut worst_f: f64 = 0.0;
+    let mut checked = (0, 0);
+    for k in 0..40 {
+        assert_eq!(inst.do_step(6.0 + k as f64 * H, H), Status::Ok);
+        if k % 4 != 0 {
+            continue;
+        }
+        let slope = inst.get("dT_cmd_dV");
+        let fd_t = fd(&mut inst, "V_k_des", "T_cmd", 1e-3);
+        let lat = inst.get("dF_lat_dchi");
+        let fd_f = fd(&mut inst, "chi_des", "F_lat_cmd", 1e-4);
+        if slope != 0.0 {
+            worst_t = worst_t.max(((fd_t - slope) / slope).abs());
+            checked.0 += 1;
+        }
+        if lat != 0.0 {
+            worst_f = worst_f.max(((fd_f - lat) / lat).abs());
+            checked.1 += 1;
+        }
+        // The slope is the closed form m (1 + FW_T_THR_DAMP) / FW_T_TAS_TC away from under-speed.
+        if slope != 0.0 {
+            assert!((slope - 11.0 * 1.5 / 2.0).abs() < 1e-9, "slope {slope}");
+        }
+    }
+    println!(
+        "effort slopes: dT_cmd_dV worst relative error {worst_t:.2e} over {} points, dF_lat_dchi {worst_f:.2e} over {} points",
+        checked.0, checked.1
+    );
+    assert!(checked.0 >= 5 && checked.1 >= 5, "{checked:?}");
+    assert!(worst_t < 1e-7, "{worst_t}");
+    assert!(worst_f < 1e-7, "{worst_f}");
+}
+
+#[test]
+fn slopes_are_zero_when_a_limit_acts_and_so_is_the_true_sensitivity() {
+    let mut inst = busy_aircraft();
+    // A speed command far beyond the envelope: the envelope clamp acts, T_cmd does not move.
+    assert_eq!(inst.set("V_k_des", 40.0), Status::Ok);
+    assert_eq!(inst.get("dT_cmd_dV"), 0.0);
+    assert!(fd(&mut inst, "V_k_des", "T_cmd", 1e-3).abs() < 1e-9);
+    // A course command beyond the roll limit: zero lateral slope.
+    assert_eq!(inst.set("chi_des", 2.5), Status::Ok);
+    assert_eq!(inst.get("dF_lat_dchi"), 0.0);
+    assert!(fd(&mut inst, "chi_des", "F_lat_cmd", 1e-4).abs() < 1e-9);
+    let f_max = 11.0 * inst.get("g") * inst.get("phi_max").tan();
+    assert!((inst.get("F_lat_cmd") - f_max).abs() < 1e-9);
+}
+
+#[test]
+fn predicted_thrust_command_equals_the_applied_one() {
+    let mut inst = busy_aircraft();
+    let mut worst: f64 = 0.0;
+    let mut worst_lat: f64 = 0.0;
+    let mut n_affine = 0;
+    for k in 0..2000 {
+        let t = 6.0 + k as f64 * H;
+        // A TDPA-like command: chattering around a slowly varying value.
+        let v_new = 21.0 + 0.8 * (0.3 * t).sin() + if k % 2 == 0 { 0.05 } else { -0.05 };
+        let chi_new = 0.3 + 0.05 * (0.2 * t).sin();
+        let (t_cmd, slope, v_old) = (
+            inst.get("T_cmd"),
+            inst.get("dT_cmd_dV"),
+            inst.get("V_k_des"),
+        );
+        let (f_lat, lslope, chi_old) = (
+            inst.get("F_lat_cmd"),
+            inst.get("dF_lat_dchi"),
+            inst.get("chi_des"),
+        );
+        let predicted = t_cmd + slope * (v_new - v_old);
+        let predicted_lat = f_lat + lslope * (chi_new - chi_old);
+        assert_eq!(inst.set("V_k_des", v_new), Status::Ok);
+        assert_eq!(inst.set("chi_des", chi_new), Status::Ok);
+        // After the write, the FMU's own T_cmd (lazy recalculation) is the prediction too.
+        let t_cmd_new = inst.get("T_cmd");
+        assert_eq!(inst.do_step(t, H), Status::Ok);
+        let applied = inst.get("T_cmd_applied");
+        if slope != 0.0 {
+            n_affine += 1;
+        }
+        worst = worst
+            .max((applied - predicted).abs())
+            .max((t_cmd_new - applied).abs());
+        worst_lat = worst_lat.max((inst.get("F_lat_cmd_applied") - predicted_lat).abs());
+    }
+    println!(
+        "prediction vs applied over 2000 steps ({n_affine} in the affine range): thrust worst {worst:.2e} N, lateral force worst {worst_lat:.2e} N"
+    );
+    assert!(n_affine > 1900, "{n_affine}");
+    assert!(worst < 1e-9, "worst {worst} N");
+    assert!(worst_lat < 1e-9);
+}

@@ -1,0 +1,222 @@
+//! Closed-loop flight tests of issue 3 section 6: level flight, TECS decoupling both ways, 90 deg course
+//! step. Each asserts numbers; the measured values are printed (`--nocapture`).
+
+mod common;
+use common::*;
+use std::f64::consts::FRAC_PI_2;
+use std::io::Write;
+
+const H: f64 = 0.01;
+
+#[test]
+fn level_flight_60_s_in_still_air_holds_height_and_speed() {
+    let mut inst = init_with(&[]);
+    let s = run(&mut inst, 60.0, H, |_, _| {});
+    let dh = max_abs_dev(&s, |x| x.h, 15.0);
+    let dv = max_abs_dev(&s, |x| x.v_k, 20.0);
+    let dchi = max_abs_dev(&s, |x| x.chi, 0.0);
+    println!(
+        "level flight: max |h - 15| = {dh:.3e} m, max |V_k - 20| = {dv:.3e} m/s, max |chi| = {dchi:.3e} rad"
+    );
+    assert!(dh < 0.5, "height deviation {dh} m");
+    assert!(dv < 0.2, "speed deviation {dv} m/s");
+    // Trimmed start: the deviations are numerical only.
+    assert!(
+        dh < 1e-6 && dv < 1e-6 && dchi < 1e-6,
+        "not trimmed: {dh} {dv} {dchi}"
+    );
+    assert!(inst.model().trim_residual() < 1e-10);
+    // Distance flown: 60 s at 20 m/s.
+    assert!((s.last().unwrap().x - 1200.0).abs() < 1e-3);
+}
+
+/// TECS decoupling: a ground-speed step 20 -> 23 m/s keeps the height within 1.5 m; a 10 m height step
+/// keeps the speed within 1 m/s; both settle without limit cycling. With `AIRCRAFT_DECOUPLING_CSV` set,
+/// the two time series are written there (plotted by `aircraft-fmu/plot_tecs_decoupling.py`).
+#[test]
+fn tecs_decouples_speed_and_height() {
+    let t_step = 5.0;
+    let t_end = 60.0;
+    // Speed step.
+    let mut a = init_with(&[]);
+    let sa = run(&mut a, t_end, H, |t, i| {
+        if t >= t_step - 1e-9 {
+            i.set("V_k_des", 23.0);
+        }
+    });
+    // Height step.
+    let mut b = init_with(&[]);
+    let sb = run(&mut b, t_end, H, |t, i| {
+        if t >= t_step - 1e-9 {
+            i.set("h_des", 25.0);
+        }
+    });
+
+    let dh = max_abs_dev(&sa, |x| x.h, 15.0);
+    let dv = max_abs_dev(&sb, |x| x.v_k, 20.0);
+    let tail_a: Vec<_> = sa.iter().filter(|x| x.t >= 40.0).copied().collect();
+    let tail_b: Vec<_> = sb.iter().filter(|x| x.t >= 40.0).copied().collect();
+    let (va_end, hb_end) = (sa.last().unwrap().v_k, sb.last().unwrap().h);
+    let ptp = [
+        peak_to_peak(&tail_a, |x| x.v_k),
+        peak_to_peak(&tail_a, |x| x.h),
+        peak_to_peak(&tail_a, |x| x.t_cmd),
+        peak_to_peak(&tail_b, |x| x.v_k),
+        peak_to_peak(&tail_b, |x| x.h),
+        peak_to_peak(&tail_b, |x| x.t_cmd),
+    ];
+    // Time to settle within 2 % of the step.
+    let settle = |s: &[Sample], f: &dyn Fn(&Sample) -> f64, target: f64, band: f64| {
+        s.iter()
+            .rev()
+            .find(|x| (f(x) - target).abs() > band)
+            .map(|x| x.t)
+            .unwrap_or(0.0)
+            - t_step
+    };
+    let ts_v = settle(&sa, &|x| x.v_k, 23.0, 0.06);
+    let ts_h = settle(&sb, &|x| x.h, 25.0, 0.2);
+    println!(
+        "speed step 20 -> 23 m/s: max |h - 15| = {dh:.3} m, V_k(60 s) = {va_end:.4} m/s, 2 % settling {ts_v:.1} s"
+    );
+    println!(
+        "height step 15 -> 25 m: max |V_k - 20| = {dv:.3} m/s, h(60 s) = {hb_end:.4} m, 2 % settling {ts_h:.1} s"
+    );
+    println!(
+        "peak-to-peak over 40..60 s (V_k, h, T_cmd): speed step {:.2e} {:.2e} {:.2e}, height step {:.2e} {:.2e} {:.2e}",
+        ptp[0], ptp[1], ptp[2], ptp[3], ptp[4], ptp[5]
+    );
+
+    assert!(dh < 1.5, "height deviation during the speed step {dh} m");
+    assert!(dv < 1.0, "speed deviation during the height step {dv} m/s");
+    assert!((va_end - 23.0).abs() < 0.01, "speed not reached: {va_end}");
+    assert!((hb_end - 25.0).abs() < 0.05, "height not reached: {hb_end}");
+    assert!(ts_v < 15.0 && ts_h < 20.0, "slow settling {ts_v} {ts_h}");
+    // No limit cycle: the last 20 s are quiet (the residual is the exponential tail of the approach).
+    for (k, p) in ptp.iter().enumerate() {
+        assert!(*p < 0.05, "tail {k} peak-to-peak {p}");
+    }
+
+    if let Ok(path) = std::env::var("AIRCRAFT_DECOUPLING_CSV") {
+        let mut f = std::fs::File::create(&path).expect("create CSV");
+        writeln!(
+            f,
+            "t,speed_step_V_k,speed_step_h,speed_step_T_cmd,speed_step_theta,height_step_V_k,height_step_h,height_step_T_cmd,height_step_theta,V_k_des_speed_step,h_des_height_step"
+        )
+        .unwrap();
+        for (x, y) in sa.iter().zip(&sb) {
+            let on = x.t > t_step + 1e-9;
+            writeln!(
+                f,
+                "{:.3},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{}",
+                x.t,
+                x.v_k,
+                x.h,
+                x.t_cmd,
+                x.theta,
+                y.v_k,
+                y.h,
+                y.t_cmd,
+                y.theta,
+                if on { 23.0 } else { 20.0 },
+                if on { 25.0 } else { 15.0 }
+            )
+            .unwrap();
+        }
+        println!("wrote {path}");
+    }
+}
+
+#[test]
+fn course_step_of_90_deg_settles_with_small_overshoot_inside_the_roll_limit() {
+    let mut inst = init_with(&[]);
+    let phi_max = inst.get("phi_max");
+    let s = run(&mut inst, 40.0, H, |t, i| {
+        if t >= 5.0 - 1e-9 {
+            i.set("chi_des", FRAC_PI_2);
+        }
+    });
+    let chi_max = s.iter().map(|x| x.chi).fold(f64::NEG_INFINITY, f64::max);
+    let overshoot = (chi_max - FRAC_PI_2).to_degrees();
+    let phi_peak = s.iter().map(|x| x.phi.abs()).fold(0.0, f64::max);
+    let phi_c_peak = s.iter().map(|x| x.phi_c.abs()).fold(0.0, f64::max);
+    let chi_end = s.last().unwrap().chi;
+    let dh = max_abs_dev(&s, |x| x.h, 15.0);
+    let dv = max_abs_dev(&s, |x| x.v_k, 20.0);
+    println!(
+        "course step 90 deg: overshoot {overshoot:.2} deg, peak bank {:.2} deg (command peak {:.2} deg, limit {:.1} deg), chi(40 s) = {:.3} deg, max |h - 15| = {dh:.2} m, max |V_k - 20| = {dv:.2} m/s",
+        phi_peak.to_degrees(),
+        phi_c_peak.to_degrees(),
+        phi_max.to_degrees(),
+        chi_end.to_degrees()
+    );
+    assert!(overshoot < 10.0, "overshoot {overshoot} deg");
+    assert!(
+        overshoot > 0.0,
+        "the step must actually be followed past 90 deg or reach it"
+    );
+    assert!((chi_end - FRAC_PI_2).abs().to_degrees() < 0.1);
+    // The roll limit acts on the bank command; the bank protection keeps the actual bank within 0.5 deg.
+    assert!(
+        phi_c_peak <= phi_max + 1e-12,
+        "bank command {phi_c_peak} beyond {phi_max}"
+    );
+    assert!(phi_peak <= phi_max + 0.5f64.to_radians(), "bank {phi_peak}");
+    // The limit is used (the step is large): the bank reaches it.
+    assert!(phi_peak > phi_max - 0.5f64.to_radians());
+    assert!(dh < 1.5 && dv < 0.5);
+}
+
+#[test]
+fn trimmed_start_in_steady_wind_holds_ground_speed_and_course() {
+    // 3 m/s headwind and 2 m/s crosswind from the left (air moving towards +y).
+    let mut inst = init_with(&[("wind_x", -3.0), ("wind_y", 2.0)]);
+    let s = run(&mut inst, 30.0, H, |_, _| {});
+    let dv = max_abs_dev(&s, |x| x.v_k, 20.0);
+    let dchi = max_abs_dev(&s, |x| x.chi, 0.0);
+    let dh = max_abs_dev(&s, |x| x.h, 15.0);
+    let va = s[0].v_a;
+    let psi = inst.get("psi");
+    println!(
+        "steady wind (-3, 2) m/s: V_a = {va:.4} m/s, heading {:.3} deg, max |V_k - 20| = {dv:.2e}, max |chi| = {dchi:.2e}, max |h - 15| = {dh:.2e}",
+        psi.to_degrees()
+    );
+    assert!(dv < 1e-6 && dchi < 1e-6 && dh < 1e-6);
+    // The air-relative velocity is the ground velocity minus the wind: (23, -2) m/s.
+    assert!((va - (23.0f64 * 23.0 + 4.0).sqrt()).abs() < 0.01, "{va}");
+    // Crab into the wind: heading to the left of the course.
+    assert!(psi < -0.05 && psi > -0.12, "{psi}");
+}
+
+#[test]
+fn crosswind_gust_acts_through_the_air_relative_velocity_and_is_rejected() {
+    // The paper's Fig. 11 gust: 5 m/s crosswind, from 5 s, 2 s ramp-up, 3 s hold, 2 s ramp-down.
+    let mut inst = init_with(&[("gust_amp", 5.0)]);
+    let mut wind_hold: f64 = 0.0;
+    let mut beta_peak: f64 = 0.0;
+    let s = run(&mut inst, 40.0, H, |t, i| {
+        if (7.5..9.5).contains(&t) {
+            wind_hold = wind_hold.max(i.get("wind_total_y"));
+        }
+        beta_peak = beta_peak.max(i.get("beta").abs());
+    });
+    let y_peak = s.iter().map(|x| x.y.abs()).fold(0.0, f64::max);
+    let chi_peak = s.iter().map(|x| x.chi.abs()).fold(0.0, f64::max);
+    let end = s.last().unwrap();
+    println!(
+        "gust 5 m/s: wind_total_y {wind_hold:.3} m/s during the hold, peak sideslip {:.2} deg, peak course deviation {:.2} deg, peak |y| {y_peak:.2} m, chi(40 s) {:.3} deg",
+        beta_peak.to_degrees(),
+        chi_peak.to_degrees(),
+        end.chi.to_degrees()
+    );
+    assert!((wind_hold - 5.0).abs() < 1e-9);
+    assert!(
+        beta_peak.to_degrees() > 2.0,
+        "the gust did not reach the air-relative velocity"
+    );
+    // The course loop (on ground course) rejects it quickly: a small, transient course deviation.
+    assert!(chi_peak.to_degrees() > 0.3 && chi_peak.to_degrees() < 5.0);
+    assert!(y_peak > 0.05 && y_peak < 5.0);
+    assert!(end.chi.abs().to_degrees() < 0.2 && (end.v_k - 20.0).abs() < 0.05);
+    assert!(max_abs_dev(&s, |x| x.h, 15.0) < 1.5);
+}
