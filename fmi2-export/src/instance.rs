@@ -239,6 +239,8 @@ pub struct Instance<M: Model> {
     terminated: bool,
     /// An input or parameter changed since outputs were last computed.
     dirty: bool,
+    /// In initialization mode: a trial-initialized copy of the model whose outputs reads return.
+    init_view: Option<M>,
     log_enabled: [bool; LOG_CATEGORIES.len()],
     sink: Sink,
 }
@@ -268,6 +270,7 @@ impl<M: Model> Instance<M> {
             stop_time: None,
             terminated: false,
             dirty: true,
+            init_view: None,
             log_enabled,
             sink,
         }
@@ -427,6 +430,7 @@ impl<M: Model> Instance<M> {
         if self.state != State::InitializationMode {
             return self.illegal("fmi2ExitInitializationMode");
         }
+        self.init_view = None;
         let backup = self.model.clone();
         match self.model.initialize(self.start_time) {
             Ok(()) => {
@@ -479,6 +483,7 @@ impl<M: Model> Instance<M> {
     /// Back to the state right after instantiation, every start value restored.
     pub fn reset(&mut self) -> Status {
         self.model = self.meta.start_model();
+        self.init_view = None;
         self.state = State::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;
@@ -643,10 +648,34 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Bring outputs up to date before a read. In initialization mode the outputs are those of a
+    /// trial initialization of a copy of the model with the present parameters and inputs, so that an
+    /// importer that propagates initial values (libcosim, our master) sees the initial state (a trimmed
+    /// aircraft at its start position) rather than default zeros. The model itself is initialized only
+    /// by `fmi2ExitInitializationMode`.
     fn refresh(&mut self) {
-        if self.dirty && matches!(self.state, State::InitializationMode | State::StepComplete) {
-            self.model.calculate(self.time);
-            self.dirty = false;
+        match self.state {
+            State::InitializationMode => {
+                if self.dirty || self.init_view.is_none() {
+                    let mut trial = self.model.clone();
+                    let ok = trial.initialize(self.start_time).is_ok();
+                    self.init_view = ok.then_some(trial);
+                    self.dirty = false;
+                }
+            }
+            State::StepComplete if self.dirty => {
+                self.model.calculate(self.time);
+                self.dirty = false;
+            }
+            _ => {}
+        }
+    }
+
+    /// The model whose outputs a read returns (see [`Instance::refresh`]).
+    fn view(&self) -> &M {
+        match (&self.init_view, self.state) {
+            (Some(v), State::InitializationMode) => v,
+            _ => &self.model,
         }
     }
 
@@ -809,7 +838,7 @@ impl<M: Model> Instance<M> {
                 Err(s) => return s,
             };
             if let Kind::Real { get, .. } = &self.meta.table.vars[i].kind {
-                values[k] = get(&self.model);
+                values[k] = get(self.view());
             }
         }
         Status::Ok
@@ -827,7 +856,7 @@ impl<M: Model> Instance<M> {
                 Err(s) => return s,
             };
             if let Kind::Integer { get, .. } = &self.meta.table.vars[i].kind {
-                values[k] = get(&self.model);
+                values[k] = get(self.view());
             }
         }
         Status::Ok
@@ -845,7 +874,7 @@ impl<M: Model> Instance<M> {
                 Err(s) => return s,
             };
             if let Kind::Boolean { get, .. } = &self.meta.table.vars[i].kind {
-                values[k] = get(&self.model);
+                values[k] = get(self.view());
             }
         }
         Status::Ok
@@ -863,7 +892,7 @@ impl<M: Model> Instance<M> {
                 Err(s) => return s,
             };
             if let Kind::Str { get, .. } = &self.meta.table.vars[i].kind {
-                values[k] = get(&self.model);
+                values[k] = get(self.view());
             }
         }
         Status::Ok
@@ -939,6 +968,7 @@ impl<M: Model> Instance<M> {
             return self.illegal("fmi2SetFMUstate");
         }
         self.model = s.model.clone();
+        self.init_view = None;
         self.state = s.state;
         self.time = s.time;
         self.start_time = s.start_time;

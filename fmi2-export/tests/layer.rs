@@ -398,3 +398,19 @@ fn model_description_is_well_formed() {
     assert!(xml.contains("canGetAndSetFMUstate=\"true\""));
     assert!(xml.contains("<Category name=\"logStatusError\""));
 }
+
+#[test]
+fn reads_in_initialization_mode_show_the_initialized_outputs() {
+    let mut i = Instance::<Lag>::new("lag");
+    assert_eq!(i.setup_experiment(0.0, None), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.set("x0", 0.7), Status::Ok);
+    // A trial initialization of a copy answers the read; the model itself is untouched until exit.
+    assert_eq!(i.get("x"), 0.7);
+    assert_eq!(i.model().x, 0.0);
+    assert_eq!(i.set("x0", 0.9), Status::Ok);
+    assert_eq!(i.get("x"), 0.9);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(i.get("x"), 0.9);
+    assert_eq!(i.model().x, 0.9);
+}

@@ -83,6 +83,9 @@ pub struct Options {
     /// DefaultExperiment stepSize of the FMUs, else 0.01 s.
     pub step_size: Option<f64>,
     pub algorithm: Algorithm,
+    /// Explicit Gauss-Seidel stepping order (every instance once); default: derived from the
+    /// connections (see `order.rs`).
+    pub order: Option<Vec<String>>,
     /// Further parameter sets, names `instance.variable`, applied after the SSD's bindings.
     pub ssv_files: Vec<PathBuf>,
     /// `instance.variable=value` overrides, applied last.
@@ -108,6 +111,7 @@ impl Default for Options {
             stop_time: None,
             step_size: None,
             algorithm: Algorithm::GaussSeidel,
+            order: None,
             ssv_files: Vec::new(),
             sets: Vec::new(),
             stop_when: Vec::new(),
@@ -361,7 +365,35 @@ impl<'a> Simulation<'a> {
             .iter()
             .map(|c| (c.from.comp, c.to.comp))
             .collect();
-        let gs = order::gauss_seidel(n, &edges);
+        let gs = match &opts.order {
+            None => order::gauss_seidel(n, &edges),
+            Some(names) => {
+                let mut idx = Vec::with_capacity(names.len());
+                for name in names {
+                    let i = sys.component_index(name).ok_or_else(|| {
+                        Error::usage(format!(
+                            "--order: unknown instance {name:?}; the system has {}",
+                            sys.components
+                                .iter()
+                                .map(|c| c.name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ))
+                    })?;
+                    if idx.contains(&i) {
+                        return Err(Error::usage(format!("--order: {name:?} is listed twice")));
+                    }
+                    idx.push(i);
+                }
+                if idx.len() != n {
+                    return Err(Error::usage(format!(
+                        "--order must list every one of the {n} instances exactly once ({} given)",
+                        idx.len()
+                    )));
+                }
+                order::with_order(idx, &edges)
+            }
+        };
         let step_order = match opts.algorithm {
             Algorithm::GaussSeidel => gs.order.clone(),
             Algorithm::Jacobi => (0..n).collect(),

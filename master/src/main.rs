@@ -21,6 +21,7 @@ FLAGS:
                             baseStepSize, else the smallest FMU DefaultExperiment stepSize,
                             else 0.01)
     --algorithm A           gauss-seidel (default; order derived from the connections) or jacobi
+    --order a,b,c           explicit Gauss-Seidel stepping order (every instance once)
                             (every connection lagged one step, like libcosim and FMPy)
     --ssv FILE              apply a parameter set (.ssv, names instance.variable) after the SSD's
                             parameter bindings; repeatable, later files win
@@ -84,6 +85,7 @@ fn parse_args(args: Vec<String>) -> Result<Option<Cli>, Error> {
                 | "--stop-time"
                 | "--step-size"
                 | "--algorithm"
+                | "--order"
                 | "--ssv"
                 | "--set"
                 | "--stop-when"
@@ -119,6 +121,7 @@ fn parse_args(args: Vec<String>) -> Result<Option<Cli>, Error> {
             "--stop-time" => o.stop_time = Some(parse_f64(&flag, &value)?),
             "--step-size" => o.step_size = Some(parse_f64(&flag, &value)?),
             "--algorithm" => o.algorithm = Algorithm::parse(&value)?,
+            "--order" => o.order = Some(value.split(',').map(|s| s.trim().to_string()).collect()),
             "--ssv" => o.ssv_files.push(PathBuf::from(value)),
             "--set" => o.sets.push(value),
             "--stop-when" => o.stop_when.push(value),

@@ -185,9 +185,32 @@ pub fn gauss_seidel(n: usize, edges: &[(usize, usize)]) -> Order {
     Order { order, lagged }
 }
 
+/// A user-given stepping order, with the edges it lags.
+pub fn with_order(order: Vec<usize>, edges: &[(usize, usize)]) -> Order {
+    let mut uniq: Vec<(usize, usize)> = edges.to_vec();
+    uniq.sort_unstable();
+    uniq.dedup();
+    let mut pos = vec![0; order.len()];
+    for (i, &m) in order.iter().enumerate() {
+        pos[m] = i;
+    }
+    let lagged = uniq
+        .into_iter()
+        .filter(|(u, v)| pos[*u] >= pos[*v])
+        .collect();
+    Order { order, lagged }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_given_order_lags_exactly_its_backward_edges() {
+        let o = with_order(vec![2, 0, 1], &[(0, 1), (1, 2), (2, 0)]);
+        assert_eq!(o.order, vec![2, 0, 1]);
+        assert_eq!(o.lagged, vec![(1, 2)]);
+    }
 
     #[test]
     fn chain_is_sorted_topologically() {

@@ -369,6 +369,12 @@ impl Model for Ugv {
             |m| m.out.f_lat_est_applied,
         )
         .unit("N");
+        t.real_output(
+            "f_trim",
+            "Trim force: the road load at the present speed (the speed controller's feed-forward); the TDPA's deviation-effort option subtracts it",
+            |m| speed_control::feed_forward(&m.p, m.lon.v),
+        )
+        .unit("N");
         t.real_output("a_x", "Longitudinal acceleration", |m| m.out.a_x)
             .unit("m/s2");
         t.real_output(

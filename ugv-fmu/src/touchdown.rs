@@ -181,22 +181,28 @@ pub struct Judge {
     pub t_event: f64,
     /// Previous sample, for crossing detection.
     prev: Relative,
+    /// The aircraft has been seen above the runway.
+    armed: bool,
 }
 
 impl Judge {
     /// Start judging at time t0 with the first sample. An aircraft already inside the platform volume
     /// is judged as a touchdown at t0.
+    /// A judge that is armed only once it has seen the aircraft above the runway (h_a > 0): the aircraft
+    /// inputs may still hold their start values (zeros) at initialization and in the first step of a
+    /// master that does not propagate initial values (FMPy's `simulate_ssp`), and a verdict on those
+    /// would be about no aircraft at all. An aircraft that really starts resting on the platform is
+    /// judged at once.
     pub fn start(limits: &Limits, t0: f64, r: Relative) -> Self {
         let mut j = Judge {
             outcome: Outcome::Pending,
             at_event: Relative::default(),
             t_event: -1.0,
             prev: r,
+            armed: r.h_a > 0.0,
         };
-        if r.h_rel <= 0.0 && limits.over_footprint(&r) {
+        if j.armed && r.h_rel <= 0.0 && limits.over_footprint(&r) {
             j.latch(limits.verdict(&r), t0, r);
-        } else if r.h_a <= 0.0 {
-            j.latch(Outcome::GroundStrike, t0, r);
         }
         j
     }
@@ -210,6 +216,11 @@ impl Judge {
     /// Judge the sample `r` at time t (the previous sample was taken at t - dt).
     pub fn observe(&mut self, limits: &Limits, t: f64, dt: f64, r: Relative) {
         if self.outcome != Outcome::Pending {
+            return;
+        }
+        if !self.armed {
+            self.armed = r.h_a > 0.0;
+            self.prev = r;
             return;
         }
         let prev = self.prev;

@@ -7,7 +7,7 @@
 
 mod common;
 use common::{H, instance, step};
-use fmi2_export::Instance;
+use fmi2_export::{Instance, Status};
 use ugv_fmu::Ugv;
 
 const H_P: f64 = 1.75; // default platform_height
@@ -244,6 +244,33 @@ fn aircraft_resting_on_the_platform_at_start_is_judged_at_start() {
     let mut inst = fly(tr, 0.1, true);
     assert_eq!(verdict(&mut inst), (true, true, false, 1));
     assert_eq!(inst.get("t_td"), 0.0);
+}
+
+#[test]
+fn aircraft_inputs_at_their_start_values_are_not_judged() {
+    // A master that does not propagate initial values (FMPy's simulate_ssp) leaves every aircraft
+    // input at 0 for the first step: no verdict until the aircraft has been seen above the runway.
+    let mut inst = Instance::<Ugv>::new("ugv");
+    assert_eq!(inst.init(0.0, None), Status::Ok);
+    for k in 0..10 {
+        assert_eq!(inst.do_step(k as f64 * H, H), Status::Ok);
+    }
+    assert_eq!(verdict(&mut inst), (false, false, false, 0));
+    // Then the real aircraft shows up 15 m above the runway and dives into the ground far behind.
+    let t0 = inst.time();
+    for k in 0..400 {
+        let t = t0 + k as f64 * H;
+        for (name, v) in [
+            ("x_a", -100.0),
+            ("y_a", 0.0),
+            ("h_a", 15.0 - 5.0 * (t - t0)),
+            ("h_dot_a", -5.0),
+        ] {
+            assert_eq!(inst.set(name, v), Status::Ok);
+        }
+        assert_eq!(inst.do_step(t, H), Status::Ok);
+    }
+    assert_eq!(verdict(&mut inst), (false, false, true, 5));
 }
 
 #[test]

@@ -1,0 +1,442 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{c6db8710-3605-8af5-ae29-04b7915cd933}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="(m/s)/N">
+      <BaseUnit kg="-1" s="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/rad">
+      <BaseUnit kg="1" m="1" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Events: initialization, termination, reset, model events"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard (the model asked to stop)"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal (a caught panic)"/>
+    <Category name="logAll" description="Every message, including debug detail"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="120" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="side" valueReference="1" description="Role: 0 = aircraft (eqs. 18, 20), 1 = ground vehicle (eqs. 19, 21)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="port" valueReference="2" description="Energy port: 0 = paper&apos;s scalar &lt;V_k - v_land, f&gt;, 1 = 2-D &lt;v - v_land e_x, f_vec&gt; (reference 5.8 finding 5)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="effort_mode" valueReference="3" description="Effort: 0 = total thrust/force (paper), 1 = deviation from trim f - f_trim (freezes, reference 5.8 finding 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_land" valueReference="4" description="Landing ground speed, the constant current source added after the PC" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1" max="100" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_x" valueReference="5" description="Proportional gain of C_X (along-track)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="ki_x" valueReference="6" description="Integral gain of C_X" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_x" valueReference="7" description="Derivative gain of C_X (on the filtered derivative of the estimate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_y" valueReference="8" description="Proportional gain of C_Y (lateral)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="ki_y" valueReference="9" description="Integral gain of C_Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_y" valueReference="10" description="Derivative gain of C_Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_f" valueReference="11" description="Time constant of the derivative filter of C_X and C_Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="dv_x_max" valueReference="12" description="Along-track synchronisation authority |C_X| &lt;= dv_x_max (PID output limit, anti-windup)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="50" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="dv_y_max" valueReference="13" description="Lateral synchronisation authority |C_Y| &lt;= dv_y_max" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="50" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="Z_sat_min_a" valueReference="14" description="Z_sat lower ground-speed bound, aircraft side" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="200" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="Z_sat_max_a" valueReference="15" description="Z_sat upper ground-speed bound, aircraft side" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="200" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="Z_sat_min_g" valueReference="16" description="Z_sat lower ground-speed bound, ground side" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="200" start="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="Z_sat_max_g" valueReference="17" description="Z_sat upper ground-speed bound, ground side" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="200" start="28"/>
+    </ScalarVariable>
+    <ScalarVariable name="chi_max" valueReference="18" description="Course command limit |chi_des| &lt;= chi_max (30 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0" max="1.5707963267948966" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="eps" valueReference="19" description="The PC acts when W &lt; -eps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" min="0" max="1000000000" start="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_eps" valueReference="20" description="Vanishing-effort guard: beta is not reported when |f| &lt;= f_eps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="1000000000" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="inputs_at_step_end" valueReference="21" description="Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="landing_enabled" valueReference="22" description="Landing state machine active (false: hold h_des = h_platform + h_sync, the paper&apos;s Fig. 11)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_platform" valueReference="23" description="Height of the platform surface above the runway (must match the ground vehicle&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="20" start="1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_app" valueReference="24" description="APPROACH height above the platform" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="500" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_sync" valueReference="25" description="SYNC (formation) height above the platform" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_flare" valueReference="26" description="Height above the platform at which the flare gate is evaluated" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="50" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_sync" valueReference="27" description="APPROACH -&gt; SYNC when the horizontal distance is below r_sync" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_descent" valueReference="28" description="SYNC -&gt; DESCENT needs the distance below r_descent ..." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_descent" valueReference="29" description="... and the relative speed below v_descent ..." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_descent" valueReference="30" description="... for t_descent" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="descent_rate" valueReference="31" description="Ramp rate of h_des in DESCENT" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="20" start="0.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_abort" valueReference="32" description="DESCENT -&gt; RETRY when the distance exceeds r_abort" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1000" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="gate_x" valueReference="33" description="Flare gate bound on |x_rel|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gate_y" valueReference="34" description="Flare gate bound on |y_rel|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gate_v" valueReference="35" description="Flare gate bound on the relative horizontal speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="gate_phi" valueReference="36" description="Flare gate bound on |roll|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0" max="1.5707963267948966" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="gate_h_tol" valueReference="37" description="The gate is evaluated once h_rel &lt;= h_flare + gate_h_tol" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="final_sink_rate" valueReference="38" description="Ramp rate of h_des in FINAL" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="20" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_final_below" valueReference="39" description="FINAL ramps h_des to h_platform - h_final_below (aim below the surface)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="touch_x" valueReference="40" description="Touchdown bound on |x_rel|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="touch_y" valueReference="41" description="Touchdown bound on |y_rel|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_commit" valueReference="42" description="Below h_commit a violated bound no longer triggers a go-around" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_touch" valueReference="43" description="Touchdown when h_rel &lt;= h_touch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="climb_rate" valueReference="44" description="Rate of h_des in APPROACH, SYNC and RETRY" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="20" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="retry_h_tol" valueReference="45" description="RETRY -&gt; SYNC when h_rel &gt;= h_sync - retry_h_tol" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="46" description="Own position along the runway (north)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="47" description="Own position across the runway (east)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="48" description="Own height above the runway" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_dot" valueReference="49" description="Own climb rate" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx" valueReference="50" description="Own ground velocity x" causality="input" variability="continuous">
+      <Real unit="m/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy" valueReference="51" description="Own ground velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_k" valueReference="52" description="Own ground speed (the measured flow of the own input port)" causality="input" variability="continuous">
+      <Real unit="m/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="chi" valueReference="53" description="Own course (direction of the effort vector)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="54" description="Own roll angle (flare gate)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f" valueReference="55" description="Effort at the held command: total thrust command T_cmd (aircraft) or force estimate f_est (ground)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="df_dV" valueReference="56" description="Slope of the effort with respect to V_k_des (0 while a limit is active)" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat" valueReference="57" description="Lateral effort at the held course command" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="df_lat_dchi" valueReference="58" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
+      <Real unit="N/rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_trim" valueReference="59" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_applied" valueReference="60" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat_applied" valueReference="61" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_r" valueReference="62" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_r" valueReference="63" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx_r" valueReference="64" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy_r" valueReference="65" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_r" valueReference="66" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_r" valueReference="67" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat_r" valueReference="68" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fx_r" valueReference="69" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fy_r" valueReference="70" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_in_r" valueReference="71" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
+      <Real unit="J" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="epoch_r" valueReference="72" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_sent_r" valueReference="73" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="valid_r" valueReference="74" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="tdpa_on" valueReference="75" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_k_des" valueReference="76" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chi_des" valueReference="77" description="Course command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_des" valueReference="78" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phase" valueReference="79" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="n_retry" valueReference="80" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="landed" valueReference="81" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="e_in" valueReference="82" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="epoch" valueReference="83" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_pred" valueReference="84" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat_pred" valueReference="85" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="fx_pred" valueReference="86" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="fy_pred" valueReference="87" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_rel_hat" valueReference="88" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_rel_hat" valueReference="89" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="age" valueReference="90" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_hat" valueReference="91" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chi_hat" valueReference="92" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="W" valueReference="93" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="94" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
+      <Real unit="(m/s)/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda" valueReference="95" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_in" valueReference="96" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_out" valueReference="97" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_out_sent" valueReference="98" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_pc" valueReference="99" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="pc_active" valueReference="100" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="margin" valueReference="101" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="margin_pred" valueReference="102" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_pc" valueReference="103" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="n_incomplete" valueReference="104" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="n_guard" valueReference="105" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="n_resets" valueReference="106" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,1073 @@
+//! TDPA FMU: cooperative position synchronisation with a passivity observer / passivity controller,
+//! one instance per vehicle (paper sections III, IV; domain reference section 5, 5.8 overriding).
+//!
+//! The fixed parameter `side` selects the role: 0 = aircraft (eq. 18, 20; feed-forward `v_land`),
+//! 1 = ground vehicle (eq. 19, 21; feed-forward the delayed aircraft x-velocity). The aircraft-side
+//! instance also runs the landing state machine ([`landing`]).
+//!
+//! One PO/PC update per `fmi2DoStep` (`max_step` is infinite), with ΔT = the communication step. Order
+//! inside a step (see [`Tdpa::step`]): accept the partner's packet, epoch handshake ([`epoch`]),
+//! passivity margin from the vehicle's applied effort of the previous command, input energy of the own
+//! port, cooperative controller ([`coop`]), observer and exact PC ([`popc`], [`port`]), outputs.
+
+pub mod coop;
+pub mod epoch;
+pub mod landing;
+pub mod popc;
+pub mod port;
+
+use coop::{Envelope, Pid, PidGains};
+use epoch::{Epoch, epoch_from_lane};
+use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
+use landing::{LandingParams, LandingSm};
+use popc::{Accounts, PcInput, PcSettings, pc_step};
+use port::{Effort, EffortModel, PortKind, power_in, power_of};
+use serde::{Deserialize, Serialize};
+
+/// Parameters (fixed at initialization). Units in the variable table.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    pub side: i32,
+    pub port: i32,
+    pub effort_mode: i32,
+    pub v_land: f64,
+    pub pid_x: PidGains,
+    pub pid_y: PidGains,
+    pub z_sat_min_a: f64,
+    pub z_sat_max_a: f64,
+    pub z_sat_min_g: f64,
+    pub z_sat_max_g: f64,
+    pub chi_max: f64,
+    pub eps: f64,
+    pub f_eps: f64,
+    pub inputs_at_step_end: bool,
+    pub landing: LandingParams,
+}
+
+/// Inputs. Own vehicle state and effort model, the partner's held packet, the switch.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    pub x: f64,
+    pub y: f64,
+    pub h: f64,
+    pub h_dot: f64,
+    pub vx: f64,
+    pub vy: f64,
+    pub v_k: f64,
+    pub chi: f64,
+    pub phi: f64,
+    pub f: f64,
+    pub df_dv: f64,
+    pub f_lat: f64,
+    pub df_lat_dchi: f64,
+    pub f_trim: f64,
+    pub f_applied: f64,
+    pub f_lat_applied: f64,
+    pub x_r: f64,
+    pub y_r: f64,
+    pub vx_r: f64,
+    pub vy_r: f64,
+    pub v_r: f64,
+    pub f_r: f64,
+    pub f_lat_r: f64,
+    pub fx_r: f64,
+    pub fy_r: f64,
+    pub e_in_r: f64,
+    pub epoch_r: f64,
+    pub t_sent_r: f64,
+    pub valid_r: bool,
+    pub tdpa_on: bool,
+}
+
+/// The newest accepted packet of the partner (held through loss; older packets are ignored).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Held {
+    pub valid: bool,
+    pub t_sent: f64,
+    pub x: f64,
+    pub y: f64,
+    pub vx: f64,
+    pub vy: f64,
+    pub effort: Effort,
+    pub e_in: f64,
+    pub epoch: Option<i64>,
+}
+
+/// Internal state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    pub pid_x: Pid,
+    pub pid_y: Pid,
+    pub acc: Accounts,
+    pub epoch: Epoch,
+    pub held: Held,
+    /// Command sent at the previous step (the one the vehicle holds), m/s and rad.
+    pub v_sent: f64,
+    pub chi_sent: f64,
+    /// Along-track clip of the previous command (anti-windup of C_X).
+    pub x_clip: i8,
+    /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle).
+    pub pending_applied: Option<(f64, f64)>,
+    pub landing: LandingSm,
+}
+
+/// Outputs.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    pub v_k_des: f64,
+    pub chi_des: f64,
+    pub e_in: f64,
+    pub epoch: f64,
+    pub f_pred: f64,
+    pub f_lat_pred: f64,
+    pub fx_pred: f64,
+    pub fy_pred: f64,
+    pub x_rel_hat: f64,
+    pub y_rel_hat: f64,
+    pub age: f64,
+    pub v_hat: f64,
+    pub chi_hat: f64,
+    pub w: f64,
+    pub beta: f64,
+    pub lambda: f64,
+    pub e_in_obs: f64,
+    pub e_out: f64,
+    pub e_out_sent: f64,
+    pub e_pc: f64,
+    pub pc_active: bool,
+    pub margin: f64,
+    pub margin_pred: f64,
+    pub n_pc: i32,
+    pub n_incomplete: i32,
+    pub n_guard: i32,
+    pub n_resets: i32,
+    pub h_des: f64,
+    pub phase: i32,
+    pub n_retry: i32,
+    pub landed: bool,
+}
+
+/// The TDPA / cooperative-controller FMU model.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tdpa {
+    pub p: Params,
+    pub u: Inputs,
+    pub s: State,
+    pub y: Outputs,
+}
+
+fn count(n: i32) -> i32 {
+    n.saturating_add(1)
+}
+
+impl Tdpa {
+    /// +1 on the aircraft, -1 on the ground vehicle (see [`coop`]).
+    fn side_sign(&self) -> f64 {
+        if self.p.side == 0 { 1.0 } else { -1.0 }
+    }
+
+    fn port_kind(&self) -> PortKind {
+        PortKind::from_code(self.p.port).unwrap_or_default()
+    }
+
+    fn envelope(&self) -> Envelope {
+        let (v_min, v_max) = if self.p.side == 0 {
+            (self.p.z_sat_min_a, self.p.z_sat_max_a)
+        } else {
+            (self.p.z_sat_min_g, self.p.z_sat_max_g)
+        };
+        Envelope {
+            v_min,
+            v_max,
+            chi_max: self.p.chi_max,
+        }
+    }
+
+    fn settings(&self) -> PcSettings {
+        PcSettings {
+            eps: self.p.eps,
+            f_eps: self.p.f_eps,
+            ..PcSettings::default()
+        }
+    }
+
+    /// Trim effort subtracted in deviation mode (0 in total mode), N.
+    fn trim(&self) -> f64 {
+        if self.p.effort_mode == 1 {
+            self.u.f_trim
+        } else {
+            0.0
+        }
+    }
+
+    fn validate(&self) -> Result<(), ModelError> {
+        let p = &self.p;
+        let fail = |m: String| Err(ModelError::new(m));
+        if !(0..=1).contains(&p.side) {
+            return fail(format!(
+                "parameter side = {} must be 0 (aircraft) or 1 (ground)",
+                p.side
+            ));
+        }
+        if PortKind::from_code(p.port).is_none() {
+            return fail(format!(
+                "parameter port = {} must be 0 (scalar) or 1 (2-D)",
+                p.port
+            ));
+        }
+        if !(0..=1).contains(&p.effort_mode) {
+            return fail(format!(
+                "parameter effort_mode = {} must be 0 (total) or 1 (deviation from trim)",
+                p.effort_mode
+            ));
+        }
+        for (axis, g) in [("x", &p.pid_x), ("y", &p.pid_y)] {
+            for (name, v) in [("kp", g.kp), ("ki", g.ki), ("kd", g.kd)] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return fail(format!(
+                        "parameter {name}_{axis} = {v} must be finite and >= 0"
+                    ));
+                }
+            }
+            if !(g.u_max.is_finite() && g.u_max > 0.0) {
+                return fail(format!(
+                    "parameter dv_{axis}_max = {} m/s must be > 0",
+                    g.u_max
+                ));
+            }
+        }
+        if !(p.pid_x.t_f.is_finite() && p.pid_x.t_f >= 0.0) {
+            return fail(format!(
+                "parameter T_f = {} s must be finite and >= 0",
+                p.pid_x.t_f
+            ));
+        }
+        if !(p.v_land.is_finite() && p.v_land > 0.0) {
+            return fail(format!("parameter v_land = {} m/s must be > 0", p.v_land));
+        }
+        for (lo_n, lo, hi_n, hi) in [
+            ("Z_sat_min_a", p.z_sat_min_a, "Z_sat_max_a", p.z_sat_max_a),
+            ("Z_sat_min_g", p.z_sat_min_g, "Z_sat_max_g", p.z_sat_max_g),
+        ] {
+            if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < hi) {
+                return fail(format!(
+                    "parameters {lo_n} = {lo} m/s and {hi_n} = {hi} m/s must satisfy 0 < {lo_n} < {hi_n} (inverted or empty saturation bounds)"
+                ));
+            }
+            if !(lo <= p.v_land && p.v_land <= hi) {
+                return fail(format!(
+                    "parameter v_land = {} m/s must lie within [{lo_n}, {hi_n}] = [{lo}, {hi}] m/s (the PC's neutral command)",
+                    p.v_land
+                ));
+            }
+        }
+        if !(p.chi_max.is_finite() && p.chi_max > 0.0 && p.chi_max < std::f64::consts::FRAC_PI_2) {
+            return fail(format!(
+                "parameter chi_max = {} rad must be in (0, pi/2)",
+                p.chi_max
+            ));
+        }
+        if !(p.eps.is_finite() && p.eps >= 0.0) {
+            return fail(format!(
+                "parameter eps = {} J must be finite and >= 0",
+                p.eps
+            ));
+        }
+        if !(p.f_eps.is_finite() && p.f_eps >= 0.0) {
+            return fail(format!(
+                "parameter f_eps = {} N must be finite and >= 0",
+                p.f_eps
+            ));
+        }
+        p.landing.validate().map_err(ModelError::new)
+    }
+
+    /// Accept the partner's packet if it is valid and not older than the one held.
+    fn accept_packet(&mut self) {
+        let u = &self.u;
+        if !(u.valid_r && u.t_sent_r.is_finite()) {
+            return;
+        }
+        if self.s.held.valid && u.t_sent_r < self.s.held.t_sent {
+            return; // reordered: an older packet never replaces a newer one
+        }
+        self.s.held = Held {
+            valid: true,
+            t_sent: u.t_sent_r,
+            x: u.x_r,
+            y: u.y_r,
+            vx: u.vx_r,
+            vy: u.vy_r,
+            effort: Effort {
+                f: u.f_r,
+                f_lat: u.f_lat_r,
+                vec: [u.fx_r, u.fy_r],
+            },
+            e_in: u.e_in_r,
+            epoch: epoch_from_lane(u.epoch_r),
+        };
+    }
+
+    fn effort_model(&self) -> EffortModel {
+        EffortModel {
+            f: self.u.f - self.trim(),
+            df_dv: self.u.df_dv,
+            v_held: self.s.v_sent,
+            f_lat: self.u.f_lat,
+            df_lat_dchi: self.u.df_lat_dchi,
+            chi_held: self.s.chi_sent,
+            chi_act: self.u.chi,
+        }
+    }
+
+    fn set_effort_outputs(&mut self, m: &EffortModel) {
+        let e = m.effort(self.y.v_k_des, self.y.chi_des);
+        self.y.f_pred = e.f;
+        self.y.f_lat_pred = e.f_lat;
+        self.y.fx_pred = e.vec[0];
+        self.y.fy_pred = e.vec[1];
+    }
+
+    fn set_account_outputs(&mut self) {
+        let a = &self.s.acc;
+        self.y.e_in = a.e_in_own;
+        self.y.epoch = self.s.epoch.epoch as f64;
+        self.y.e_in_obs = a.e_in_r;
+        self.y.e_out = a.e_out;
+        self.y.e_out_sent = a.e_out_sent;
+        self.y.e_pc = a.e_pc();
+        self.y.margin = a.margin_applied();
+        self.y.margin_pred = a.e_in_r - a.e_out_sent;
+        self.y.n_resets = i32::try_from(self.s.epoch.n_resets).unwrap_or(i32::MAX);
+    }
+
+    /// Landing state machine outputs (aircraft side only; the ground side holds h_des at its start).
+    fn landing_step(&mut self, dt: f64) {
+        if self.p.side != 0 {
+            return;
+        }
+        let v_rel = if self.s.held.valid {
+            [self.s.held.vx - self.u.vx, self.s.held.vy - self.u.vy]
+        } else {
+            [f64::INFINITY, f64::INFINITY]
+        };
+        let rel = if self.s.held.valid {
+            [self.y.x_rel_hat, self.y.y_rel_hat]
+        } else {
+            [f64::INFINITY, f64::INFINITY]
+        };
+        let obs = landing::Observation {
+            x_rel: rel[0],
+            y_rel: rel[1],
+            v_rel,
+            h: self.u.h,
+            h_dot: self.u.h_dot,
+            phi: self.u.phi,
+        };
+        self.s.landing.step(&self.p.landing, &obs, dt);
+        self.set_landing_outputs();
+    }
+
+    fn set_landing_outputs(&mut self) {
+        let l = &self.s.landing;
+        self.y.h_des = l.h_des;
+        self.y.phase = l.phase as i32;
+        self.y.n_retry = i32::try_from(l.n_retry).unwrap_or(i32::MAX);
+        self.y.landed = l.phase == landing::Phase::Landed;
+    }
+}
+
+impl Model for Tdpa {
+    const INFO: ModelInfo = ModelInfo {
+        name: "Tdpa",
+        description: "Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)",
+        start_time: 0.0,
+        stop_time: 120.0,
+        step_size: 0.01,
+    };
+
+    fn variables(t: &mut VarTable<Self>) {
+        // ------------------------------------------------------------------ parameters
+        t.integer_parameter(
+            "side",
+            "Role: 0 = aircraft (eqs. 18, 20), 1 = ground vehicle (eqs. 19, 21)",
+            |m| m.p.side,
+            |m, v| m.p.side = v,
+        )
+        .start_int(0)
+        .int_range(0, 1);
+        t.integer_parameter("port", "Energy port: 0 = paper's scalar <V_k - v_land, f>, 1 = 2-D <v - v_land e_x, f_vec> (reference 5.8 finding 5)", |m| m.p.port, |m, v| m.p.port = v)
+            .start_int(1)
+            .int_range(0, 1);
+        t.integer_parameter("effort_mode", "Effort: 0 = total thrust/force (paper), 1 = deviation from trim f - f_trim (freezes, reference 5.8 finding 2)", |m| m.p.effort_mode, |m, v| m.p.effort_mode = v)
+            .start_int(0)
+            .int_range(0, 1);
+        t.real_parameter(
+            "v_land",
+            "Landing ground speed, the constant current source added after the PC",
+            |m| m.p.v_land,
+            |m, v| m.p.v_land = v,
+        )
+        .unit("m/s")
+        .start(20.0)
+        .range(1.0, 100.0);
+        t.real_parameter(
+            "kp_x",
+            "Proportional gain of C_X (along-track)",
+            |m| m.p.pid_x.kp,
+            |m, v| m.p.pid_x.kp = v,
+        )
+        .unit("1/s")
+        .start(1.5)
+        .range(0.0, 100.0);
+        t.real_parameter(
+            "ki_x",
+            "Integral gain of C_X",
+            |m| m.p.pid_x.ki,
+            |m, v| m.p.pid_x.ki = v,
+        )
+        .unit("1/s2")
+        .start(0.0)
+        .range(0.0, 100.0);
+        t.real_parameter(
+            "kd_x",
+            "Derivative gain of C_X (on the filtered derivative of the estimate)",
+            |m| m.p.pid_x.kd,
+            |m, v| m.p.pid_x.kd = v,
+        )
+        .unit("1")
+        .start(1.5)
+        .range(0.0, 100.0);
+        t.real_parameter(
+            "kp_y",
+            "Proportional gain of C_Y (lateral)",
+            |m| m.p.pid_y.kp,
+            |m, v| m.p.pid_y.kp = v,
+        )
+        .unit("1/s")
+        .start(1.5)
+        .range(0.0, 100.0);
+        t.real_parameter(
+            "ki_y",
+            "Integral gain of C_Y",
+            |m| m.p.pid_y.ki,
+            |m, v| m.p.pid_y.ki = v,
+        )
+        .unit("1/s2")
+        .start(0.0)
+        .range(0.0, 100.0);
+        t.real_parameter(
+            "kd_y",
+            "Derivative gain of C_Y",
+            |m| m.p.pid_y.kd,
+            |m, v| m.p.pid_y.kd = v,
+        )
+        .unit("1")
+        .start(1.5)
+        .range(0.0, 100.0);
+        t.real_parameter(
+            "T_f",
+            "Time constant of the derivative filter of C_X and C_Y",
+            |m| m.p.pid_x.t_f,
+            |m, v| {
+                m.p.pid_x.t_f = v;
+                m.p.pid_y.t_f = v;
+            },
+        )
+        .unit("s")
+        .start(0.02)
+        .range(0.0, 10.0);
+        t.real_parameter("dv_x_max", "Along-track synchronisation authority |C_X| <= dv_x_max (PID output limit, anti-windup)", |m| m.p.pid_x.u_max, |m, v| m.p.pid_x.u_max = v)
+            .unit("m/s").start(5.0).range(0.0, 50.0);
+        t.real_parameter(
+            "dv_y_max",
+            "Lateral synchronisation authority |C_Y| <= dv_y_max",
+            |m| m.p.pid_y.u_max,
+            |m, v| m.p.pid_y.u_max = v,
+        )
+        .unit("m/s")
+        .start(5.0)
+        .range(0.0, 50.0);
+        t.real_parameter(
+            "Z_sat_min_a",
+            "Z_sat lower ground-speed bound, aircraft side",
+            |m| m.p.z_sat_min_a,
+            |m, v| m.p.z_sat_min_a = v,
+        )
+        .unit("m/s")
+        .start(15.0)
+        .range(0.0, 200.0);
+        t.real_parameter(
+            "Z_sat_max_a",
+            "Z_sat upper ground-speed bound, aircraft side",
+            |m| m.p.z_sat_max_a,
+            |m, v| m.p.z_sat_max_a = v,
+        )
+        .unit("m/s")
+        .start(25.0)
+        .range(0.0, 200.0);
+        t.real_parameter(
+            "Z_sat_min_g",
+            "Z_sat lower ground-speed bound, ground side",
+            |m| m.p.z_sat_min_g,
+            |m, v| m.p.z_sat_min_g = v,
+        )
+        .unit("m/s")
+        .start(12.0)
+        .range(0.0, 200.0);
+        t.real_parameter(
+            "Z_sat_max_g",
+            "Z_sat upper ground-speed bound, ground side",
+            |m| m.p.z_sat_max_g,
+            |m, v| m.p.z_sat_max_g = v,
+        )
+        .unit("m/s")
+        .start(28.0)
+        .range(0.0, 200.0);
+        t.real_parameter(
+            "chi_max",
+            "Course command limit |chi_des| <= chi_max (30 deg)",
+            |m| m.p.chi_max,
+            |m, v| m.p.chi_max = v,
+        )
+        .unit("rad")
+        .start(30f64.to_radians())
+        .range(0.0, std::f64::consts::FRAC_PI_2);
+        t.real_parameter(
+            "eps",
+            "The PC acts when W < -eps",
+            |m| m.p.eps,
+            |m, v| m.p.eps = v,
+        )
+        .unit("J")
+        .start(1e-6)
+        .range(0.0, 1e9);
+        t.real_parameter(
+            "f_eps",
+            "Vanishing-effort guard: beta is not reported when |f| <= f_eps",
+            |m| m.p.f_eps,
+            |m, v| m.p.f_eps = v,
+        )
+        .unit("N")
+        .start(1e-3)
+        .range(0.0, 1e9);
+        t.boolean_parameter("inputs_at_step_end", "Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r", |m| m.p.inputs_at_step_end, |m, v| m.p.inputs_at_step_end = v)
+            .start_bool(false);
+        landing::declare_parameters(t);
+
+        // ------------------------------------------------------------------ inputs: own vehicle
+        t.real_input(
+            "x",
+            "Own position along the runway (north)",
+            |m| m.u.x,
+            |m, v| m.u.x = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_input(
+            "y",
+            "Own position across the runway (east)",
+            |m| m.u.y,
+            |m, v| m.u.y = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_input(
+            "h",
+            "Own height above the runway",
+            |m| m.u.h,
+            |m, v| m.u.h = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_input(
+            "h_dot",
+            "Own climb rate",
+            |m| m.u.h_dot,
+            |m, v| m.u.h_dot = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_input("vx", "Own ground velocity x", |m| m.u.vx, |m, v| m.u.vx = v)
+            .unit("m/s")
+            .start(20.0);
+        t.real_input("vy", "Own ground velocity y", |m| m.u.vy, |m, v| m.u.vy = v)
+            .unit("m/s")
+            .start(0.0);
+        t.real_input(
+            "V_k",
+            "Own ground speed (the measured flow of the own input port)",
+            |m| m.u.v_k,
+            |m, v| m.u.v_k = v,
+        )
+        .unit("m/s")
+        .start(20.0);
+        t.real_input(
+            "chi",
+            "Own course (direction of the effort vector)",
+            |m| m.u.chi,
+            |m, v| m.u.chi = v,
+        )
+        .unit("rad")
+        .start(0.0);
+        t.real_input(
+            "phi",
+            "Own roll angle (flare gate)",
+            |m| m.u.phi,
+            |m, v| m.u.phi = v,
+        )
+        .unit("rad")
+        .start(0.0);
+        t.real_input("f", "Effort at the held command: total thrust command T_cmd (aircraft) or force estimate f_est (ground)", |m| m.u.f, |m, v| m.u.f = v).unit("N").start(0.0);
+        t.real_input(
+            "df_dV",
+            "Slope of the effort with respect to V_k_des (0 while a limit is active)",
+            |m| m.u.df_dv,
+            |m, v| m.u.df_dv = v,
+        )
+        .unit("N.s/m")
+        .start(0.0);
+        t.real_input(
+            "f_lat",
+            "Lateral effort at the held course command",
+            |m| m.u.f_lat,
+            |m, v| m.u.f_lat = v,
+        )
+        .unit("N")
+        .start(0.0);
+        t.real_input(
+            "df_lat_dchi",
+            "Slope of the lateral effort with respect to chi_des",
+            |m| m.u.df_lat_dchi,
+            |m, v| m.u.df_lat_dchi = v,
+        )
+        .unit("N/rad")
+        .start(0.0);
+        t.real_input(
+            "f_trim",
+            "Trim effort at the present state (deviation mode only)",
+            |m| m.u.f_trim,
+            |m, v| m.u.f_trim = v,
+        )
+        .unit("N")
+        .start(0.0);
+        t.real_input("f_applied", "Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)", |m| m.u.f_applied, |m, v| m.u.f_applied = v).unit("N").start(0.0);
+        t.real_input(
+            "f_lat_applied",
+            "Lateral effort actually applied for the previous command (2-D margin)",
+            |m| m.u.f_lat_applied,
+            |m, v| m.u.f_lat_applied = v,
+        )
+        .unit("N")
+        .start(0.0);
+        // ------------------------------------------------------------------ inputs: partner packet
+        t.real_input(
+            "x_r",
+            "Partner's delayed position x (packet)",
+            |m| m.u.x_r,
+            |m, v| m.u.x_r = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_input(
+            "y_r",
+            "Partner's delayed position y",
+            |m| m.u.y_r,
+            |m, v| m.u.y_r = v,
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_input(
+            "vx_r",
+            "Partner's delayed velocity x",
+            |m| m.u.vx_r,
+            |m, v| m.u.vx_r = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_input(
+            "vy_r",
+            "Partner's delayed velocity y",
+            |m| m.u.vy_r,
+            |m, v| m.u.vy_r = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_input(
+            "V_r",
+            "Partner's delayed ground speed (cancels in eqs. 18, 19; informational)",
+            |m| m.u.v_r,
+            |m, v| m.u.v_r = v,
+        )
+        .unit("m/s")
+        .start(0.0);
+        t.real_input(
+            "f_r",
+            "Partner's delayed effort of its command (scalar port)",
+            |m| m.u.f_r,
+            |m, v| m.u.f_r = v,
+        )
+        .unit("N")
+        .start(0.0);
+        t.real_input(
+            "f_lat_r",
+            "Partner's delayed lateral effort",
+            |m| m.u.f_lat_r,
+            |m, v| m.u.f_lat_r = v,
+        )
+        .unit("N")
+        .start(0.0);
+        t.real_input(
+            "fx_r",
+            "Partner's delayed effort vector x (2-D port)",
+            |m| m.u.fx_r,
+            |m, v| m.u.fx_r = v,
+        )
+        .unit("N")
+        .start(0.0);
+        t.real_input(
+            "fy_r",
+            "Partner's delayed effort vector y (2-D port)",
+            |m| m.u.fy_r,
+            |m, v| m.u.fy_r = v,
+        )
+        .unit("N")
+        .start(0.0);
+        t.real_input(
+            "e_in_r",
+            "Partner's cumulative input energy of the TDPN this vehicle consumes",
+            |m| m.u.e_in_r,
+            |m, v| m.u.e_in_r = v,
+        )
+        .unit("J")
+        .start(0.0);
+        t.real_input(
+            "epoch_r",
+            "Partner's energy-account epoch",
+            |m| m.u.epoch_r,
+            |m, v| m.u.epoch_r = v,
+        )
+        .unit("1")
+        .start(0.0);
+        t.real_input(
+            "t_sent_r",
+            "Send time of the partner's held packet",
+            |m| m.u.t_sent_r,
+            |m, v| m.u.t_sent_r = v,
+        )
+        .unit("s")
+        .start(0.0);
+        t.boolean_input(
+            "valid_r",
+            "The channel holds a packet (channel output valid)",
+            |m| m.u.valid_r,
+            |m, v| m.u.valid_r = v,
+        )
+        .start_bool(false);
+        t.boolean_input(
+            "tdpa_on",
+            "PO/PC acts (a rising edge starts a new energy epoch on both sides)",
+            |m| m.u.tdpa_on,
+            |m, v| m.u.tdpa_on = v,
+        )
+        .start_bool(true);
+
+        // ------------------------------------------------------------------ outputs: commands and packet
+        t.real_output(
+            "V_k_des",
+            "Ground-speed command after the PC (v_land + v)",
+            |m| m.y.v_k_des,
+        )
+        .unit("m/s");
+        t.real_output("chi_des", "Course command", |m| m.y.chi_des)
+            .unit("rad");
+        t.real_output(
+            "h_des",
+            "Height command (landing state machine, aircraft side)",
+            |m| m.y.h_des,
+        )
+        .unit("m");
+        t.integer_output(
+            "phase",
+            "Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED",
+            |m| m.y.phase,
+        );
+        t.integer_output("n_retry", "Number of go-arounds", |m| m.y.n_retry);
+        t.boolean_output("landed", "Landing phase LANDED", |m| m.y.landed);
+        t.real_output(
+            "e_in",
+            "Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces",
+            |m| m.y.e_in,
+        )
+        .unit("J");
+        t.real_output("epoch", "Packet: own energy-account epoch", |m| m.y.epoch)
+            .unit("1");
+        t.real_output(
+            "f_pred",
+            "Packet: effort of the command sent, from the vehicle's effort model",
+            |m| m.y.f_pred,
+        )
+        .unit("N");
+        t.real_output(
+            "f_lat_pred",
+            "Packet: lateral effort of the command sent",
+            |m| m.y.f_lat_pred,
+        )
+        .unit("N");
+        t.real_output(
+            "fx_pred",
+            "Packet: effort vector x of the command sent",
+            |m| m.y.fx_pred,
+        )
+        .unit("N");
+        t.real_output(
+            "fy_pred",
+            "Packet: effort vector y of the command sent",
+            |m| m.y.fy_pred,
+        )
+        .unit("N");
+        // ------------------------------------------------------------------ outputs: diagnostics
+        t.real_output(
+            "x_rel_hat",
+            "Extrapolated relative position x_g - x_a (eqs. 20, 21)",
+            |m| m.y.x_rel_hat,
+        )
+        .unit("m");
+        t.real_output(
+            "y_rel_hat",
+            "Extrapolated relative position y_g - y_a",
+            |m| m.y.y_rel_hat,
+        )
+        .unit("m");
+        t.real_output(
+            "age",
+            "Measured age of the held packet used in the extrapolation",
+            |m| m.y.age,
+        )
+        .unit("s");
+        t.real_output(
+            "v_hat",
+            "Ground-speed command before the PC (after Z_sat)",
+            |m| m.y.v_hat,
+        )
+        .unit("m/s");
+        t.real_output("chi_hat", "Course command before the PC", |m| m.y.chi_hat)
+            .unit("rad");
+        t.real_output("W", "Passivity observer, eq. 12/13", |m| m.y.w)
+            .unit("J");
+        t.real_output(
+            "beta",
+            "Adaptive damping of the PC: v = v_hat - beta f",
+            |m| m.y.beta,
+        )
+        .unit("(m/s)/N");
+        t.real_output(
+            "lambda",
+            "Effort ratio of the exact PC (1 = unmodified)",
+            |m| m.y.lambda,
+        )
+        .unit("1");
+        t.real_output(
+            "E_in",
+            "Received input energy of the consumed TDPN (held, this epoch)",
+            |m| m.y.e_in_obs,
+        )
+        .unit("J");
+        t.real_output(
+            "E_out",
+            "Output energy on the unmodified command, eq. 7",
+            |m| m.y.e_out,
+        )
+        .unit("J");
+        t.real_output(
+            "E_out_sent",
+            "Output energy of the commands sent, with their predicted effort",
+            |m| m.y.e_out_sent,
+        )
+        .unit("J");
+        t.real_output(
+            "E_pc",
+            "Energy dissipated by the PC, E_out - E_out_sent (eq. 17)",
+            |m| m.y.e_pc,
+        )
+        .unit("J");
+        t.boolean_output(
+            "pc_active",
+            "The PC modified the command at this step",
+            |m| m.y.pc_active,
+        );
+        t.real_output("margin", "Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)", |m| m.y.margin).unit("J");
+        t.real_output(
+            "margin_pred",
+            "Passivity margin from the predicted effort: E_in - E_out_sent",
+            |m| m.y.margin_pred,
+        )
+        .unit("J");
+        t.integer_output("n_pc", "Steps with the PC active", |m| m.y.n_pc);
+        t.integer_output(
+            "n_incomplete",
+            "Steps where the PC could not meet its energy target (rounding level)",
+            |m| m.y.n_incomplete,
+        );
+        t.integer_output(
+            "n_guard",
+            "Steps where the PC acted with a vanishing effort |f| <= f_eps",
+            |m| m.y.n_guard,
+        );
+        t.integer_output(
+            "n_resets",
+            "Resets of the energy accounts (epoch changes)",
+            |m| m.y.n_resets,
+        );
+    }
+
+    fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
+        self.validate()?;
+        let on = self.u.tdpa_on;
+        self.s = State {
+            epoch: Epoch::new(on),
+            // The neutral command: zero flow on both ports, so nothing is sent before it is passivated.
+            v_sent: self.p.v_land,
+            chi_sent: 0.0,
+            landing: LandingSm::new(&self.p.landing, self.p.side == 0),
+            ..State::default()
+        };
+        self.y = Outputs {
+            v_k_des: self.p.v_land,
+            chi_des: 0.0,
+            v_hat: self.p.v_land,
+            lambda: 1.0,
+            ..Outputs::default()
+        };
+        let m = self.effort_model();
+        self.set_effort_outputs(&m);
+        self.set_account_outputs();
+        self.set_landing_outputs();
+        Ok(())
+    }
+
+    fn max_step(&self) -> f64 {
+        // One PO/PC update per communication step: ΔT is the real step.
+        f64::INFINITY
+    }
+
+    fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
+        let kind = self.port_kind();
+        let v_land = self.p.v_land;
+        let t_now = if self.p.inputs_at_step_end { t + dt } else { t };
+
+        // 1. Partner packet and 2. epoch handshake.
+        self.accept_packet();
+        let held = self.s.held;
+        let pkt_epoch = if held.valid { held.epoch } else { None };
+        if self.s.epoch.update(self.u.tdpa_on, pkt_epoch) {
+            self.s.acc = Accounts::default();
+            self.s.pending_applied = None;
+        }
+        if let Some(e) = pkt_epoch
+            && self.s.epoch.accepts(e)
+        {
+            self.s.acc.receive_e_in(held.e_in);
+        }
+
+        // 3. Passivity margin: the previous command's power with the effort the vehicle applied.
+        if let Some((dt_prev, chi_act_prev)) = self.s.pending_applied.take() {
+            let fl = self.u.f_applied - self.trim();
+            let fn_ = self.u.f_lat_applied;
+            let (s, c) = chi_act_prev.sin_cos();
+            let e = Effort {
+                f: fl,
+                f_lat: fn_,
+                vec: [fl * c - fn_ * s, fl * s + fn_ * c],
+            };
+            let p = power_of(kind, &e, self.s.v_sent, self.s.chi_sent, v_land);
+            self.s.acc.e_out_applied += dt_prev * p.max(0.0);
+        }
+
+        // 4. Input energy of the own port (eq. 6): partner's delayed effort times own measured flow.
+        if held.valid {
+            let p_in = power_in(kind, &held.effort, self.u.v_k, self.u.vx, self.u.vy, v_land);
+            self.s.acc.accumulate_input(p_in, dt);
+        }
+
+        // 5. Cooperative controller (eqs. 18-21, 1) and Z_sat.
+        let env = self.envelope();
+        let (v_hat, chi_hat) = if held.valid {
+            let sgn = self.side_sign();
+            let age = (t_now - held.t_sent).max(0.0);
+            let x_rel = coop::extrapolated_rel(sgn, self.u.x, held.x, held.vx, age);
+            let y_rel = coop::extrapolated_rel(sgn, self.u.y, held.y, held.vy, age);
+            let cx = self.s.pid_x.update(
+                &self.p.pid_x,
+                sgn * x_rel,
+                dt,
+                self.s.x_clip > 0,
+                self.s.x_clip < 0,
+            );
+            let cy = self
+                .s
+                .pid_y
+                .update(&self.p.pid_y, sgn * y_rel, dt, false, false);
+            let ff_x = if self.p.side == 0 { v_land } else { held.vx };
+            let cmd = coop::transform(ff_x, cx.u, cy.u, &env);
+            self.s.x_clip = cmd.x_clip;
+            self.y.x_rel_hat = x_rel;
+            self.y.y_rel_hat = y_rel;
+            self.y.age = age;
+            (cmd.v, cmd.chi)
+        } else {
+            // No partner data yet: the neutral command (zero flow).
+            self.s.pid_x.reset();
+            self.s.pid_y.reset();
+            (v_land, 0.0)
+        };
+
+        // 6. Observer and exact PC (eqs. 12-17).
+        let model = self.effort_model();
+        let settings = self.settings();
+        let out = pc_step(
+            &mut self.s.acc,
+            &PcInput {
+                kind,
+                model: &model,
+                v_hat,
+                chi_hat,
+                v_land,
+                dt,
+                enabled: self.u.tdpa_on,
+                settings: &settings,
+            },
+        );
+
+        // 7. Outputs.
+        self.y.v_hat = v_hat;
+        self.y.chi_hat = chi_hat;
+        self.y.v_k_des = out.v;
+        self.y.chi_des = out.chi;
+        self.y.w = out.w;
+        self.y.beta = out.beta;
+        self.y.lambda = out.lambda;
+        self.y.pc_active = out.active;
+        if out.active {
+            self.y.n_pc = count(self.y.n_pc);
+        }
+        if out.incomplete {
+            self.y.n_incomplete = count(self.y.n_incomplete);
+        }
+        if out.guarded {
+            self.y.n_guard = count(self.y.n_guard);
+        }
+        self.set_effort_outputs(&model);
+        self.s.v_sent = out.v;
+        self.s.chi_sent = out.chi;
+        self.s.pending_applied = Some((dt, self.u.chi));
+        // The margin reported now pairs E_in of the previous step with the applied energy up to it;
+        // the E_in used for this step's command pairs with its applied effort at the next step.
+        self.set_account_outputs();
+        self.s.acc.e_in_r_prev = self.s.acc.e_in_r;
+        self.landing_step(dt);
+        Ok(StepOutcome::Continue)
+    }
+}
+
+fmi2_export::export_fmu!(Tdpa);

@@ -1,0 +1,4 @@
+//! Packaging and description tool of the Tdpa FMU (`xml`, `guid`, `package`, `check`).
+fn main() {
+    fmi2_export::tool::main::<tdpa_fmu::Tdpa>()
+}

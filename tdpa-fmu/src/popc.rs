@@ -1,0 +1,687 @@
+//! Passivity observer and exact series passivity controller (paper eqs. 6-17; reference 5.4, 5.5, 5.8
+//! finding 3).
+//!
+//! One PO/PC pair per vehicle. Each vehicle plays two roles (Figs. 7, 8):
+//! - *producer* of the TDPN that carries its velocity to the partner: it accumulates the input energy
+//!   of that TDPN, E_in += ΔT max(P_in, 0) with P_in = f_partner(t - T) . (v_own - v_land) (eq. 6), and
+//!   sends the cumulative value in every packet;
+//! - *consumer* of the TDPN that carries the partner's velocity to it: it observes
+//!   W(k) = E_in,received(k) - E_out(k) + E_PC(k - 1)          (eqs. 12, 13)
+//!   with E_out on the unmodified command (eq. 7) and, when W < -eps, modifies its own command so that
+//!   the energy that actually leaves the network (computed with the effort the modified command will
+//!   produce) never exceeds the energy that entered it.
+//!
+//! The PC is "exact" (5.8 finding 3): it does not use the effort of the unmodified command nor last
+//! step's effort, but the vehicle's affine effort model, so the effort it assumes for its modified
+//! command is the effort the vehicle will apply. It moves the command from the unmodified command û
+//! towards the centre m of the feasible set {P <= c} (see [`choose_path`]): m is the midpoint between
+//! the command of zero modelled effort u_0 and the command of zero flow v_land e_x. On the scalar port
+//! this ends exactly where the paper's admittance PC v = v̂ - β f (eqs. 14-16) ends when f is the effort
+//! of the modified command: f = λ f̂, v = λ v̂ + (1 - λ) v_0, β = (1 - λ)/(b λ), λ the largest root of
+//! the quadratic of 5.8. With a zero effort slope (a vehicle limit is active) the path goes to the zero
+//! flow, v = λ v̂ with a constant effort: eq. 16 literally, β = -W/(ΔT f^2).
+//!
+//! Along the path it takes the point nearest û whose power P satisfies ΔT max(P, 0) <= max(W_avail, 0),
+//! W_avail = E_in,received - E_out,sent(k - 1): a scan from û brackets the crossing, a safeguarded
+//! regula falsi refines it keeping P(lo) <= target, so the inequality holds as evaluated in floating
+//! point. No cap is applied to the correction; the only steps where the target can be missed are those
+//! where even the path's end has a (rounding-level) positive power: the flow-scaling path (exactly zero
+//! power at its end) is then used, and a step that still misses is counted in `n_incomplete`.
+//!
+//! The dissipated energy is accounted as E_PC(k) = E_out(k) - E_out,sent(k) with E_out,sent summed over
+//! the power of the command actually sent: with an effort that depends on the command, this is what keeps
+//! eq. 12 exact; eq. 17's literal ΔT Σ β f^2 is the special case of a constant effort.
+
+use crate::port::{EffortModel, PortKind, flow_out, power_out, wrap_pi};
+use serde::{Deserialize, Serialize};
+
+/// Energy accounts of one vehicle for the present epoch, J.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Accounts {
+    /// E_in of the TDPN this vehicle produces (eq. 6); goes out in every packet.
+    pub e_in_own: f64,
+    /// Largest E_in received from the partner in this epoch (the TDPN this vehicle consumes; held
+    /// through loss, never lowered by stale or reordered packets).
+    pub e_in_r: f64,
+    /// E_out of the consumed TDPN on the unmodified command (eq. 7).
+    pub e_out: f64,
+    /// E_out of the consumed TDPN on the command actually sent, with its predicted effort.
+    pub e_out_sent: f64,
+    /// E_out from the vehicle's *applied* effort and the command sent (for the passivity margin).
+    pub e_out_applied: f64,
+    /// e_in_r at the previous step (pairs with the applied effort of the previous step's command).
+    pub e_in_r_prev: f64,
+}
+
+impl Accounts {
+    /// Dissipated energy E_PC (eq. 17, see the module documentation), J.
+    pub fn e_pc(&self) -> f64 {
+        self.e_out - self.e_out_sent
+    }
+
+    /// Input energy of the own port (eq. 6), accumulated from this step's power.
+    pub fn accumulate_input(&mut self, p_in: f64, dt: f64) {
+        if p_in > 0.0 {
+            self.e_in_own += dt * p_in;
+        }
+    }
+
+    /// Take a received E_in of the same epoch: keep the largest (E_in is monotone, so an older value is
+    /// a lower bound and may be ignored; reference 5.2, 5.5c).
+    pub fn receive_e_in(&mut self, e_in_r: f64) {
+        if e_in_r > self.e_in_r {
+            self.e_in_r = e_in_r;
+        }
+    }
+
+    /// Passivity margin from applied quantities: received input energy minus the energy delivered at
+    /// the output port computed with the effort the vehicle actually applied, J.
+    pub fn margin_applied(&self) -> f64 {
+        self.e_in_r_prev - self.e_out_applied
+    }
+}
+
+/// Numerical settings of the PC.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PcSettings {
+    /// The PC acts when W < -eps, J (reference 5.5e, h).
+    pub eps: f64,
+    /// Efforts with |f| <= f_eps count as vanishing: β is then not reported (0), N.
+    pub f_eps: f64,
+    /// Smallest effort slope for the admittance path, N/(m/s) (below: flow-scaling path).
+    pub slope_min: f64,
+    /// Largest |V_0 - V_held| for the admittance path, m/s (beyond: flow-scaling path).
+    pub dv_path_max: f64,
+}
+
+impl Default for PcSettings {
+    fn default() -> Self {
+        PcSettings {
+            eps: 1e-6,
+            f_eps: 1e-3,
+            slope_min: 1e-9,
+            dv_path_max: 50.0,
+        }
+    }
+}
+
+/// What one PO/PC step decided.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PcOut {
+    /// Ground-speed command sent, m/s.
+    pub v: f64,
+    /// Course command sent, rad.
+    pub chi: f64,
+    /// Observer value W(k) of eq. 12 (before this step's dissipation), J.
+    pub w: f64,
+    /// Admittance coefficient, (m/s)/N: v = v̂ - β f with f the effort of the modified command.
+    pub beta: f64,
+    /// The PC modified the command.
+    pub active: bool,
+    /// The target could not be met (counted; see module docs).
+    pub incomplete: bool,
+    /// The PC acted with a vanishing effort (|f| <= f_eps), so β is not reported.
+    pub guarded: bool,
+    /// Effort ratio λ = f / f̂ of 5.8 finding 3 (1 = unmodified).
+    pub lambda: f64,
+    /// Power of the unmodified command, W.
+    pub p_hat: f64,
+    /// Power of the command sent, W.
+    pub p_sent: f64,
+}
+
+/// The path of the PC from the unmodified command (λ = 1) to a command of non-positive power (λ = 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Path {
+    /// Scalar port: V(λ) = V_end + λ (V̂ - V_end), course unchanged.
+    Speed { end: f64, v_hat: f64, chi: f64 },
+    /// 2-D port: u(λ) = u_end + λ (û - u_end) in runway axes.
+    Vector { end: [f64; 2], u_hat: [f64; 2] },
+}
+
+impl Path {
+    fn at(&self, lambda: f64) -> (f64, f64) {
+        match *self {
+            Path::Speed { end, v_hat, chi } => (end + lambda * (v_hat - end), chi),
+            Path::Vector { end, u_hat } => {
+                let ux = end[0] + lambda * (u_hat[0] - end[0]);
+                let uy = end[1] + lambda * (u_hat[1] - end[1]);
+                (ux.hypot(uy), uy.atan2(ux))
+            }
+        }
+    }
+}
+
+/// The end of the PC's path: the centre of the feasible set.
+///
+/// With an effort affine in the command, f = B (u - u_0) (u_0 the command of zero effort, B positive
+/// definite), the output power is P(u) = (u - u_0)^T B (u - w) with w = v_land e_x the command of zero
+/// flow. Its sublevel set {P <= c}, c >= 0, is an ellipse (a disk for B = b I; an interval on the scalar
+/// port) centred at m = (u_0 + w)/2, where P(m) = -(u_0 - w)^T B (u_0 - w)/4 <= 0. Moving from û
+/// towards m is therefore the smallest modification that reaches the boundary P = c for a disk, and on
+/// the scalar port it ends at exactly the command of the admittance PC v = v̂ - β f with the effort of
+/// the modified command (5.8 finding 3: f = λ f̂, v = λ v̂ + (1 - λ) v_0), since both hit the same end of
+/// the feasible interval. Without a zero-effort command (slope 0: a vehicle limit is active, f does not
+/// depend on the command) the path goes to w, i.e. v = λ v̂ with a constant effort: eq. 16 literally.
+fn choose_path(
+    kind: PortKind,
+    m: &EffortModel,
+    v_hat: f64,
+    chi_hat: f64,
+    v_land: f64,
+    s: &PcSettings,
+) -> Path {
+    let v0 = m
+        .zero_effort_speed(s.slope_min)
+        .filter(|v0| (v0 - m.v_held).abs() <= s.dv_path_max);
+    match kind {
+        PortKind::Scalar => match v0 {
+            Some(v0) => Path::Speed {
+                end: 0.5 * (v0 + v_land),
+                v_hat,
+                chi: chi_hat,
+            },
+            None => scaling_path(kind, v_hat, chi_hat, v_land),
+        },
+        PortKind::Vector => {
+            let u_hat = [v_hat * chi_hat.cos(), v_hat * chi_hat.sin()];
+            let chi0 = m
+                .zero_effort_course(s.slope_min)
+                .filter(|c0| wrap_pi(c0 - m.chi_held).abs() <= std::f64::consts::FRAC_PI_2);
+            match (v0, chi0) {
+                (Some(v0), Some(c0)) if v0 > 0.0 => Path::Vector {
+                    end: [0.5 * (v0 * c0.cos() + v_land), 0.5 * v0 * c0.sin()],
+                    u_hat,
+                },
+                _ => scaling_path(kind, v_hat, chi_hat, v_land),
+            }
+        }
+    }
+}
+
+/// The flow-scaling path v(λ) = λ v̂: its end point is the neutral command (v_land, 0), zero power.
+fn scaling_path(kind: PortKind, v_hat: f64, chi_hat: f64, v_land: f64) -> Path {
+    match kind {
+        PortKind::Scalar => Path::Speed {
+            end: v_land,
+            v_hat,
+            chi: chi_hat,
+        },
+        PortKind::Vector => Path::Vector {
+            end: [v_land, 0.0],
+            u_hat: [v_hat * chi_hat.cos(), v_hat * chi_hat.sin()],
+        },
+    }
+}
+
+/// Number of samples of the coarse scan that brackets the crossing nearest λ = 1.
+const SCAN: usize = 16;
+
+/// The λ in [0, 1] nearest to 1 with p(λ) <= target (the smallest modification), given p(1) > target.
+/// Returns (λ, met).
+///
+/// On the scalar port p is the quadratic of 5.8 finding 3 (one crossing); on the 2-D port the lateral
+/// effort makes it non-monotone along the path, so a coarse scan from λ = 1 downwards first brackets the
+/// crossing nearest the unmodified command, then a bracketed root finder (Illinois variant of regula
+/// falsi) refines it with the invariant p(lo) <= target < p(hi): the returned `lo` satisfies the energy
+/// inequality as evaluated in floating point, whatever the convergence.
+fn largest_feasible(p: impl Fn(f64) -> f64, target: f64) -> (f64, bool) {
+    let mut hi = 1.0f64;
+    let mut g_hi = p(1.0) - target;
+    if g_hi <= 0.0 {
+        return (1.0, true);
+    }
+    // Samples k/SCAN for k = SCAN-1 .. 1, then geometrically towards 0 (λ = 2^-j / SCAN down to about
+    // 1e-13): λ = 0 itself is the path's zero-power end, where the computed power is zero only up to
+    // rounding, so a root finder started there can latch onto a rounding-noise crossing at λ ~ 1e-16.
+    let samples = (1..SCAN)
+        .rev()
+        .map(|k| k as f64 / SCAN as f64)
+        .chain((1..=40).map(|j| (0.5f64).powi(j) / SCAN as f64));
+    let mut bracket = None;
+    for x in samples {
+        let gx = p(x) - target;
+        if gx <= 0.0 {
+            bracket = Some((x, gx));
+            break;
+        }
+        hi = x;
+        g_hi = gx;
+    }
+    let Some((mut lo, mut g_lo)) = bracket else {
+        // Only the end point itself: the zero-power command (exactly zero on the flow-scaling path).
+        return if p(0.0) <= target {
+            (0.0, true)
+        } else {
+            (0.0, false)
+        };
+    };
+    let mut side = 0i8;
+    // Widths of the bracket one and two iterations ago: a bisection step is forced whenever the bracket
+    // has not halved within two iterations (regula falsi can creep from one end, e.g. when p(lo) is a
+    // rounding-level negative number and the root is close to lo), so at most ~3 x 53 iterations.
+    let mut w_hist = [hi - lo; 2];
+    for _ in 0..200 {
+        let w = hi - lo;
+        if w <= 4.0 * f64::EPSILON {
+            break;
+        }
+        let mut x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        if !(x > lo && x < hi) || w > 0.5 * w_hist[1] {
+            x = 0.5 * (lo + hi);
+        }
+        w_hist = [w, w_hist[0]];
+        let gx = p(x) - target;
+        if gx <= 0.0 {
+            lo = x;
+            g_lo = gx;
+            if side == -1 {
+                g_hi *= 0.5;
+            }
+            side = -1;
+        } else {
+            hi = x;
+            g_hi = gx;
+            if side == 1 {
+                g_lo *= 0.5;
+            }
+            side = 1;
+        }
+        if gx == 0.0 {
+            break;
+        }
+    }
+    (lo, true)
+}
+
+/// Everything one PO/PC step needs besides the accounts.
+#[derive(Debug, Clone, Copy)]
+pub struct PcInput<'a> {
+    pub kind: PortKind,
+    pub model: &'a EffortModel,
+    /// Unmodified ground-speed command after Z_sat, m/s.
+    pub v_hat: f64,
+    /// Unmodified course command, rad.
+    pub chi_hat: f64,
+    pub v_land: f64,
+    /// Real step ΔT, s.
+    pub dt: f64,
+    /// The PC may act (`tdpa_on`); the observer runs either way.
+    pub enabled: bool,
+    pub settings: &'a PcSettings,
+}
+
+/// One observer + controller step on the consumed TDPN. Updates E_out and E_out,sent.
+pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
+    let PcInput {
+        kind,
+        model,
+        v_hat,
+        chi_hat,
+        v_land,
+        dt,
+        enabled,
+        settings,
+    } = *inp;
+    let p_hat = power_out(kind, model, v_hat, chi_hat, v_land);
+    let e_pc_prev = acc.e_pc();
+    acc.e_out += dt * p_hat.max(0.0);
+    // Eq. 12: W(k) = E_in(k - T) - E_out(k) + E_PC(k - 1).
+    let w = acc.e_in_r - acc.e_out + e_pc_prev;
+    let mut out = PcOut {
+        v: v_hat,
+        chi: chi_hat,
+        w,
+        beta: 0.0,
+        active: false,
+        incomplete: false,
+        guarded: false,
+        lambda: 1.0,
+        p_hat,
+        p_sent: p_hat,
+    };
+    if enabled && w < -settings.eps {
+        // Energy available for this step's output: what entered minus what has left so far. A deficit
+        // (only possible within eps, or after an incomplete step) cannot be paid back with negative
+        // power under eq. 7's positive-part bookkeeping, so the target is at least "no output power".
+        let avail = (acc.e_in_r - acc.e_out_sent).max(0.0);
+        let target = avail / dt;
+        let mut path = choose_path(kind, model, v_hat, chi_hat, v_land, settings);
+        let power = |path: &Path, l: f64| {
+            let (v, c) = path.at(l);
+            power_out(kind, model, v, c, v_land)
+        };
+        let (mut lambda, mut met) = largest_feasible(|l| power(&path, l), target);
+        if !met {
+            // The admittance path's end point has zero effort only up to rounding; the flow-scaling
+            // path ends at exactly zero flow (zero power), so it always meets a target >= 0.
+            path = scaling_path(kind, v_hat, chi_hat, v_land);
+            (lambda, met) = largest_feasible(|l| power(&path, l), target);
+        }
+        let (v, chi) = path.at(lambda);
+        out.v = v;
+        out.chi = chi;
+        out.active = true;
+        out.incomplete = !met;
+        out.p_sent = power_out(kind, model, v, chi, v_land);
+        // β of v = v̂ - β f (eqs. 14, 15) with f the effort of the modified command; on the 2-D port the
+        // projection of the correction on the effort vector.
+        let dv = {
+            let a = flow_out(kind, v_hat, chi_hat, v_land);
+            let b = flow_out(kind, v, chi, v_land);
+            [a[0] - b[0], a[1] - b[1]]
+        };
+        let f = match kind {
+            PortKind::Scalar => [model.long(v), 0.0],
+            PortKind::Vector => model.vector(v, chi),
+        };
+        let f2 = f[0] * f[0] + f[1] * f[1];
+        // λ of 5.8: the effort ratio f / f̂ (projection on the unmodified effort on the 2-D port).
+        let f_hat = match kind {
+            PortKind::Scalar => [model.long(v_hat), 0.0],
+            PortKind::Vector => model.vector(v_hat, chi_hat),
+        };
+        let fh2 = f_hat[0] * f_hat[0] + f_hat[1] * f_hat[1];
+        out.lambda = if fh2 > 0.0 {
+            (f[0] * f_hat[0] + f[1] * f_hat[1]) / fh2
+        } else {
+            1.0
+        };
+        if f2.sqrt() > settings.f_eps {
+            out.beta = (dv[0] * f[0] + dv[1] * f[1]) / f2;
+        } else {
+            out.guarded = true;
+        }
+    }
+    acc.e_out_sent += dt * out.p_sent.max(0.0);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(f: f64, b: f64) -> EffortModel {
+        EffortModel {
+            f,
+            df_dv: b,
+            v_held: 20.0,
+            f_lat: 0.0,
+            df_lat_dchi: 0.0,
+            chi_held: 0.0,
+            chi_act: 0.0,
+        }
+    }
+
+    fn input<'a>(m: &'a EffortModel, v_hat: f64, s: &'a PcSettings) -> PcInput<'a> {
+        PcInput {
+            kind: PortKind::Scalar,
+            model: m,
+            v_hat,
+            chi_hat: 0.0,
+            v_land: 20.0,
+            dt: 0.01,
+            enabled: true,
+            settings: s,
+        }
+    }
+
+    #[test]
+    fn eqs_6_7_12_hand_computed() {
+        let s = PcSettings::default();
+        let mut a = Accounts::default();
+        // Eq. 6: only positive input power counts.
+        a.accumulate_input(50.0, 0.01);
+        a.accumulate_input(-30.0, 0.01);
+        assert!((a.e_in_own - 0.5).abs() < 1e-15);
+        // Received E_in 2.0 J; monotone hold.
+        a.receive_e_in(2.0);
+        a.receive_e_in(1.0);
+        assert_eq!(a.e_in_r, 2.0);
+        // f(22) = 12 + 5.5 * 2 = 23 N, flow 2 m/s -> 46 W -> 0.46 J per step: passive, no PC.
+        let m = model(12.0, 5.5);
+        let o = pc_step(&mut a, &input(&m, 22.0, &s));
+        assert!((o.p_hat - 46.0).abs() < 1e-12);
+        assert!((o.w - (2.0 - 0.46)).abs() < 1e-12);
+        assert!(!o.active);
+        assert_eq!(o.beta, 0.0);
+        assert!((a.e_out - 0.46).abs() < 1e-15);
+        assert_eq!(a.e_pc(), 0.0);
+        // Negative output power (command below v_land with positive effort): E_out unchanged (eq. 7).
+        let o = pc_step(&mut a, &input(&m, 19.0, &s));
+        assert!(o.p_hat < 0.0 && !o.active);
+        assert!((a.e_out - 0.46).abs() < 1e-15);
+    }
+
+    #[test]
+    fn exact_series_pc_matches_the_closed_form_of_5_8() {
+        // W_prev = 0.2 J available, unmodified command 25 m/s: f̂ = 12 + 5.5*5 = 39.5 N, v̂ = 5,
+        // P̂ ΔT = 1.975 J > 0.2 J. 5.8: λ is the largest root of ΔT [λ f̂ v̂ - λ (1 - λ) f̂^2 / b] = W_prev.
+        let s = PcSettings::default();
+        let m = model(12.0, 5.5);
+        let mut a = Accounts {
+            e_in_r: 0.2,
+            ..Default::default()
+        };
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        let (fh, vh, b, dt, w) = (39.5f64, 5.0f64, 5.5f64, 0.01f64, 0.2f64);
+        // dt f̂²/b λ² + dt (f̂ v̂ - f̂²/b) λ - w = 0
+        let (qa, qb, qc) = (dt * fh * fh / b, dt * (fh * vh - fh * fh / b), -w);
+        let lam = (-qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+        assert!(o.active && !o.incomplete);
+        assert!((o.lambda - lam).abs() < 1e-12, "{} vs {lam}", o.lambda);
+        // v = λ v̂ + (1 - λ)(V - F0/b - v_land) with V = V_held here.
+        let v = lam * vh + (1.0 - lam) * (20.0 - 12.0 / 5.5 - 20.0);
+        assert!((o.v - 20.0 - v).abs() < 1e-10);
+        // β = (1 - λ)/(b λ) and the effort of the modified command is λ f̂.
+        assert!((o.beta - (1.0 - lam) / (b * lam)).abs() < 1e-9);
+        assert!((m.long(o.v) - lam * fh).abs() < 1e-10);
+        // The power sent uses exactly the available energy, never more.
+        assert!(dt * o.p_sent <= w);
+        assert!((dt * o.p_sent - w).abs() < 1e-12);
+        // W (eq. 12) before dissipation, and E_PC (eq. 17 analogue) = E_out - E_out,sent.
+        assert!((o.w - (0.2 - 1.975)).abs() < 1e-12);
+        assert!((a.e_pc() - (1.975 - 0.2)).abs() < 1e-12);
+        // Margin after the step: E_in - E_out_sent = 0 (to rounding).
+        assert!((a.e_in_r - a.e_out_sent).abs() < 1e-12);
+        // Next step with no new energy: the observer is at zero, W(k) = -P̂ ΔT again.
+        let o2 = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!((o2.w + 1.975).abs() < 1e-9);
+        // Nothing available: the power sent is zero up to the rounding of the previous step's balance.
+        assert!(o2.p_sent * 0.01 < 1e-12);
+        assert!(a.e_out_sent <= a.e_in_r);
+    }
+
+    #[test]
+    fn zero_slope_is_eq_16_literally() {
+        // Limit active: constant effort 30 N, flow scaling gives β = -W/(ΔT f²) exactly.
+        let s = PcSettings::default();
+        let m = model(30.0, 0.0);
+        let mut a = Accounts {
+            e_in_r: 0.5,
+            ..Default::default()
+        };
+        let o = pc_step(&mut a, &input(&m, 24.0, &s));
+        // P̂ = 30 * 4 = 120 W, ΔT P̂ = 1.2 J, W = 0.5 - 1.2 = -0.7 J.
+        assert!((o.w + 0.7).abs() < 1e-12);
+        let beta16 = -o.w / (0.01 * 30.0 * 30.0);
+        assert!((o.beta - beta16).abs() < 1e-12, "{} vs {beta16}", o.beta);
+        assert!((o.v - (24.0 - beta16 * 30.0)).abs() < 1e-12);
+        // E_PC = ΔT β f² (eq. 17) when the effort does not depend on the command.
+        assert!((a.e_pc() - 0.01 * o.beta * 900.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn eps_trigger_and_disabled_pc() {
+        let s = PcSettings {
+            eps: 0.01,
+            ..Default::default()
+        };
+        let m = model(10.0, 0.0);
+        let mut a = Accounts::default();
+        // P̂ ΔT = 10 * 0.05 * 0.01 = 0.005 J: W = -0.005 > -eps, no action.
+        let o = pc_step(&mut a, &input(&m, 20.05, &s));
+        assert!(!o.active && (o.w + 0.005).abs() < 1e-15);
+        // Disabled: observer only.
+        let mut inp = input(&m, 25.0, &s);
+        inp.enabled = false;
+        let o = pc_step(&mut a, &inp);
+        assert!(!o.active && o.w < -0.01);
+        assert_eq!(o.v, 25.0);
+    }
+
+    #[test]
+    fn vector_port_pc_is_exact_and_feasible() {
+        let s = PcSettings::default();
+        let m = EffortModel {
+            f: 12.0,
+            df_dv: 5.5,
+            v_held: 21.0,
+            f_lat: 2.0,
+            df_lat_dchi: 110.0,
+            chi_held: 0.05,
+            chi_act: 0.02,
+        };
+        let mut a = Accounts {
+            e_in_r: 0.05,
+            ..Default::default()
+        };
+        let inp = PcInput {
+            kind: PortKind::Vector,
+            model: &m,
+            v_hat: 24.0,
+            chi_hat: 0.3,
+            v_land: 20.0,
+            dt: 0.01,
+            enabled: true,
+            settings: &s,
+        };
+        let o = pc_step(&mut a, &inp);
+        assert!(o.active && !o.incomplete);
+        assert!(o.p_hat * 0.01 > 0.05);
+        assert!(o.p_sent * 0.01 <= 0.05 && o.p_sent * 0.01 > 0.05 - 1e-12);
+        assert!(a.e_out_sent <= a.e_in_r);
+        assert!(o.lambda > 0.0 && o.lambda < 1.0);
+    }
+}
+
+#[cfg(test)]
+mod solver_tests {
+    use super::*;
+    use fmi2_export::rng::Rng;
+
+    /// Reference: the same scan, then plain bisection in the bracket.
+    fn reference(p: impl Fn(f64) -> f64, target: f64) -> f64 {
+        let mut hi = 1.0;
+        let mut lo = 0.0;
+        let samples = (1..SCAN)
+            .rev()
+            .map(|k| k as f64 / SCAN as f64)
+            .chain((1..=40).map(|j| (0.5f64).powi(j) / SCAN as f64));
+        for x in samples {
+            if p(x) <= target {
+                lo = x;
+                break;
+            }
+            hi = x;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if p(mid) <= target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    }
+
+    #[test]
+    fn root_finder_does_not_creep_from_a_rounding_level_end() {
+        // The pattern seen in the reduced loop (ground vehicle, 2-D port, nothing available): p(0) is
+        // -1e-12 (rounding) and the crossing lies at λ = 1e-3.
+        let p =
+            |l: f64| -1e-12 + 8e5 * l * (l + 0.001) - 8e2 * (l + 0.001) * 0.001 + 8e-4 - 8e5 * 1e-6;
+        let (l, met) = largest_feasible(p, 0.0);
+        assert!(met && p(l) <= 0.0);
+        let root = {
+            let (mut lo, mut hi) = (0.0f64, 1.0f64);
+            for _ in 0..200 {
+                let m = 0.5 * (lo + hi);
+                if p(m) <= 0.0 { lo = m } else { hi = m }
+            }
+            lo
+        };
+        assert!(root > 1e-4, "{root}");
+        assert!((l - root).abs() < 1e-12, "{l} vs {root}");
+    }
+
+    #[test]
+    fn root_finder_finds_the_crossing_nearest_the_command() {
+        let mut r = Rng::new(5);
+        let mut worst = 0.0f64;
+        let mut n = 0;
+        for _ in 0..20000 {
+            let u = |r: &mut Rng, a: f64, b: f64| a + (b - a) * r.uniform();
+            let m = EffortModel {
+                f: u(&mut r, -500.0, 1000.0),
+                df_dv: u(&mut r, 0.0, 2000.0),
+                v_held: u(&mut r, 15.0, 25.0),
+                f_lat: u(&mut r, -300.0, 300.0),
+                df_lat_dchi: u(&mut r, 0.0, 40000.0),
+                chi_held: u(&mut r, -0.5, 0.5),
+                chi_act: u(&mut r, -0.5, 0.5),
+            };
+            let kind = if r.uniform() < 0.5 {
+                PortKind::Vector
+            } else {
+                PortKind::Scalar
+            };
+            let (vh, ch) = (u(&mut r, 12.0, 28.0), u(&mut r, -0.5, 0.5));
+            let s = PcSettings::default();
+            let path = choose_path(kind, &m, vh, ch, 20.0, &s);
+            let p = |l: f64| {
+                let (v, c) = path.at(l);
+                power_out(kind, &m, v, c, 20.0)
+            };
+            // Half the cases with a zero target (the usual one: no energy available).
+            let target = if r.uniform() < 0.5 {
+                0.0
+            } else {
+                u(&mut r, 0.0, 1.0) * p(1.0).max(0.0)
+            };
+            if p(1.0) <= target || p(0.0) > target {
+                continue;
+            }
+            n += 1;
+            let (l1, met) = largest_feasible(p, target);
+            // Feasible as evaluated, and a boundary: just above it the power exceeds the target.
+            assert!(met && p(l1) <= target);
+            let above = (l1 + 1e-9).min(1.0);
+            assert!(
+                p(above) > target - 1e-6 * target.abs().max(1.0),
+                "{kind:?}: not a crossing: l={l1} p(l)-t={:e} p(l+)-t={:e} path={path:?} m={m:?} vh={vh} ch={ch}",
+                p(l1) - target,
+                p(above) - target
+            );
+            // No coarse-scan sample above λ is feasible: it is the crossing nearest the command.
+            for k in 1..=SCAN {
+                let x = k as f64 / SCAN as f64;
+                if x > l1 + 1e-12 {
+                    assert!(p(x) > target, "{kind:?}: sample {x} feasible above {l1}");
+                }
+            }
+            // Scalar port: one crossing, so the reference bisection must agree.
+            if kind == PortKind::Scalar {
+                let l2 = reference(p, target);
+                worst = worst.max((l1 - l2).abs());
+            }
+        }
+        assert!(n > 5000, "{n}");
+        assert!(worst < 1e-9, "scalar: largest |λ - λ_bisection| = {worst}");
+        eprintln!("{n} cases, scalar: largest |λ - λ_bisection| = {worst:e}");
+    }
+}

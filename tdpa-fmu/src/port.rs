@@ -1,0 +1,236 @@
+//! Energy port of one vehicle: flow, effort and power at the two ports of the TDPNs (paper Figs. 5-8,
+//! eqs. 4-7; reference 5.3, 5.5, 5.8 findings 3 and 5).
+//!
+//! Conventions used throughout this crate (README, "energy port"):
+//! - effort f = the *total* thrust command (aircraft, T_a^cmd) or total drive-force estimate (ground,
+//!   T_g^cmd): the force the vehicle's controller applies to the vehicle (paper section IV-B; reference
+//!   5.5a). Option: its deviation from trim (`effort_mode = 1`), documented as freezing (5.8 finding 2).
+//! - flow at the *output* port (the vehicle that consumes the TDPN): the velocity command minus the
+//!   constant current source v_land, v = V_k^des - v_land (scalar) or v = u^des - v_land e_x (2-D).
+//! - flow at the *input* port (the vehicle that produces the TDPN): its measured velocity minus v_land.
+//! - power at the output port P_out = f . v > 0: the network delivers energy to the vehicle (eq. 7's
+//!   E_out); power at the input port P_in = f_partner(t - T) . (v_own - v_land) > 0: energy enters the
+//!   network (eq. 6's E_in). This is the paper's eqs. 4-5 with f_2 v_2 counted positive when leaving
+//!   the network; the paper's own sign (f as force *on* the network) is the negative thrust (5.8 f. 7).
+
+use serde::{Deserialize, Serialize};
+
+/// Which power-conjugated pair a PO/PC pair watches.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PortKind {
+    /// The paper's port <V_k - v_land, f> (scalar ground speed and longitudinal effort).
+    Scalar,
+    /// The 2-D port <v - v_land e_x, f_vec> (reference 5.8 finding 5): the course term of the kinetic
+    /// energy in the frame moving with v_land becomes visible to the observer.
+    #[default]
+    Vector,
+}
+
+impl PortKind {
+    /// From the FMU's Integer parameter `port`.
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(PortKind::Scalar),
+            1 => Some(PortKind::Vector),
+            _ => None,
+        }
+    }
+}
+
+/// Wrap an angle difference to (-pi, pi], rad.
+pub fn wrap_pi(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let mut r = a % two_pi;
+    if r > std::f64::consts::PI {
+        r -= two_pi;
+    } else if r <= -std::f64::consts::PI {
+        r += two_pi;
+    }
+    r
+}
+
+/// The vehicle's affine effort model for the present step, as published by the vehicle FMU (reference
+/// 5.8 finding 3): the effort that a command (V', chi') will produce at the present state is
+///   f(V')       = f + df_dV (V' - V_held),
+///   f_lat(chi') = f_lat + df_lat_dchi (chi' - chi_held),
+/// with (V_held, chi_held) the command this FMU sent at the previous step (the one the vehicle holds).
+/// The 2-D effort vector is f e_t(chi_act) + f_lat e_n(chi_act), with chi_act the vehicle's actual
+/// course: the thrust acts along the velocity, the lateral (centripetal) force across it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct EffortModel {
+    /// Effort at the held command (already reduced by the trim effort in deviation mode), N.
+    pub f: f64,
+    /// Slope with respect to the ground-speed command, N/(m/s) (0 while a vehicle limit is active).
+    pub df_dv: f64,
+    /// Held ground-speed command, m/s.
+    pub v_held: f64,
+    /// Lateral effort at the held command, N.
+    pub f_lat: f64,
+    /// Slope with respect to the course command, N/rad.
+    pub df_lat_dchi: f64,
+    /// Held course command, rad.
+    pub chi_held: f64,
+    /// Actual course of the vehicle, rad.
+    pub chi_act: f64,
+}
+
+impl EffortModel {
+    /// Longitudinal effort of ground-speed command `v`, N.
+    pub fn long(&self, v: f64) -> f64 {
+        self.f + self.df_dv * (v - self.v_held)
+    }
+
+    /// Lateral effort of course command `chi`, N.
+    pub fn lat(&self, chi: f64) -> f64 {
+        self.f_lat + self.df_lat_dchi * wrap_pi(chi - self.chi_held)
+    }
+
+    /// Effort vector in runway axes of command (v, chi), N.
+    pub fn vector(&self, v: f64, chi: f64) -> [f64; 2] {
+        let (s, c) = self.chi_act.sin_cos();
+        let fl = self.long(v);
+        let fn_ = self.lat(chi);
+        [fl * c - fn_ * s, fl * s + fn_ * c]
+    }
+
+    /// The command at which the modelled effort vanishes (the admittance PC's end point), if the slopes
+    /// allow one: V0 = V_held - f / df_dV (and chi0 = chi_held - f_lat / df_lat_dchi for the 2-D port).
+    /// `slope_min` rejects slopes so small that V0 would be meaningless.
+    pub fn zero_effort_speed(&self, slope_min: f64) -> Option<f64> {
+        (self.df_dv > slope_min).then(|| self.v_held - self.f / self.df_dv)
+    }
+
+    /// See [`EffortModel::zero_effort_speed`]; the course of zero lateral effort, rad.
+    pub fn zero_effort_course(&self, slope_min: f64) -> Option<f64> {
+        (self.df_lat_dchi > slope_min).then(|| self.chi_held - self.f_lat / self.df_lat_dchi)
+    }
+}
+
+/// Effort of a command as it crosses the channel: scalar value, lateral value and runway-axis vector.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Effort {
+    /// Longitudinal effort (the paper's f_a or f_g), N.
+    pub f: f64,
+    /// Lateral effort, N.
+    pub f_lat: f64,
+    /// Effort vector in runway axes, N.
+    pub vec: [f64; 2],
+}
+
+impl EffortModel {
+    /// The effort of command (v, chi) in all forms.
+    pub fn effort(&self, v: f64, chi: f64) -> Effort {
+        Effort {
+            f: self.long(v),
+            f_lat: self.lat(chi),
+            vec: self.vector(v, chi),
+        }
+    }
+}
+
+/// Output-port flow of command (v, chi), m/s: scalar V - v_land; vector (V cos chi - v_land, V sin chi).
+pub fn flow_out(kind: PortKind, v: f64, chi: f64, v_land: f64) -> [f64; 2] {
+    match kind {
+        PortKind::Scalar => [v - v_land, 0.0],
+        PortKind::Vector => [v * chi.cos() - v_land, v * chi.sin()],
+    }
+}
+
+/// Output-port power of command (v, chi) with the effort the vehicle's model predicts for it, W.
+/// Positive: the network delivers energy to the vehicle.
+pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64) -> f64 {
+    let fl = flow_out(kind, v, chi, v_land);
+    match kind {
+        PortKind::Scalar => m.long(v) * fl[0],
+        PortKind::Vector => {
+            let f = m.vector(v, chi);
+            f[0] * fl[0] + f[1] * fl[1]
+        }
+    }
+}
+
+/// Same as [`power_out`] for an effort that is already known (e.g. the vehicle's applied effort), W.
+pub fn power_of(kind: PortKind, e: &Effort, v: f64, chi: f64, v_land: f64) -> f64 {
+    let fl = flow_out(kind, v, chi, v_land);
+    match kind {
+        PortKind::Scalar => e.f * fl[0],
+        PortKind::Vector => e.vec[0] * fl[0] + e.vec[1] * fl[1],
+    }
+}
+
+/// Input-port power of the TDPN this vehicle produces, W: the partner's delayed effort times this
+/// vehicle's measured flow (speed or velocity minus v_land). Positive: energy enters the network.
+pub fn power_in(kind: PortKind, partner: &Effort, v_k: f64, vx: f64, vy: f64, v_land: f64) -> f64 {
+    match kind {
+        PortKind::Scalar => partner.f * (v_k - v_land),
+        PortKind::Vector => partner.vec[0] * (vx - v_land) + partner.vec[1] * vy,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_pi_range() {
+        assert!((wrap_pi(3.0 * std::f64::consts::PI) - std::f64::consts::PI).abs() < 1e-12);
+        assert!((wrap_pi(-0.1) + 0.1).abs() < 1e-15);
+        assert!((wrap_pi(2.0 * std::f64::consts::PI + 0.2) - 0.2).abs() < 1e-12);
+        assert!(wrap_pi(-std::f64::consts::PI) > 0.0);
+    }
+
+    #[test]
+    fn effort_model_affine_and_vector_composition() {
+        let m = EffortModel {
+            f: 12.0,
+            df_dv: 5.5,
+            v_held: 20.0,
+            f_lat: 1.0,
+            df_lat_dchi: 110.0,
+            chi_held: 0.0,
+            chi_act: 0.1,
+        };
+        assert!((m.long(22.0) - 23.0).abs() < 1e-12);
+        assert!((m.lat(0.05) - 6.5).abs() < 1e-12);
+        let f = m.vector(22.0, 0.05);
+        // Magnitude is the hypot of the two components, direction rotated by chi_act.
+        assert!((f[0].hypot(f[1]) - 23.0f64.hypot(6.5)).abs() < 1e-12);
+        assert!((f[1].atan2(f[0]) - (0.1 + 6.5f64.atan2(23.0))).abs() < 1e-12);
+        let v0 = m.zero_effort_speed(1e-9).unwrap();
+        assert!(m.long(v0).abs() < 1e-12);
+        let c0 = m.zero_effort_course(1e-9).unwrap();
+        assert!(m.lat(c0).abs() < 1e-12);
+        assert!(
+            EffortModel { df_dv: 0.0, ..m }
+                .zero_effort_speed(1e-9)
+                .is_none()
+        );
+    }
+
+    #[test]
+    fn powers_of_both_ports() {
+        let m = EffortModel {
+            f: 10.0,
+            df_dv: 2.0,
+            v_held: 20.0,
+            f_lat: 0.0,
+            df_lat_dchi: 40.0,
+            chi_held: 0.0,
+            chi_act: 0.0,
+        };
+        // Scalar: f(23) = 16, flow 3 -> 48 W.
+        assert!((power_out(PortKind::Scalar, &m, 23.0, 0.3, 20.0) - 48.0).abs() < 1e-12);
+        // Vector, chi = 0: the same as scalar.
+        assert!((power_out(PortKind::Vector, &m, 23.0, 0.0, 20.0) - 48.0).abs() < 1e-12);
+        // Vector with a course: f_vec = (16, 40 chi), flow = (23 cos chi - 20, 23 sin chi).
+        let chi: f64 = 0.2;
+        let p = 16.0 * (23.0 * chi.cos() - 20.0) + 40.0 * chi * 23.0 * chi.sin();
+        assert!((power_out(PortKind::Vector, &m, 23.0, chi, 20.0) - p).abs() < 1e-12);
+        let e = m.effort(23.0, chi);
+        assert!((power_of(PortKind::Vector, &e, 23.0, chi, 20.0) - p).abs() < 1e-12);
+        let pin = power_in(PortKind::Scalar, &e, 21.0, 0.0, 0.0, 20.0);
+        assert!((pin - 16.0).abs() < 1e-12);
+        let pin = power_in(PortKind::Vector, &e, 0.0, 21.0, 1.0, 20.0);
+        assert!((pin - (e.vec[0] + e.vec[1])).abs() < 1e-12);
+    }
+}

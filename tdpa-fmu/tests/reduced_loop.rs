@@ -1,0 +1,265 @@
+//! Reduced closed loop (issue 5 item 5, in-process version): two Tdpa instances, in-test delay lines
+//! (newest-packet hold, 50 Hz packets), first-order vehicles tau_a = 2 s, tau_g = 1 s with affine
+//! effort models F0 + m (V_cmd - V)/tau (F0 = 12 N / 490 N, m = 11 / 1650 kg), aircraft 200 m behind
+//! and 10 m to the side. Reproduces the reference's 5.8 table qualitatively and states the numbers.
+//!
+//! The workspace `tests/` crate repeats this with the packaged FMUs and the real channel FMU; the loop
+//! logic is in `common/reduced.rs` for that purpose.
+
+mod common;
+
+use common::reduced::{Config, Summary, Trace};
+use common::run_reduced;
+
+/// Passivity judged on applied quantities, with the allowance eps (1e-6 J, the PC's trigger: a deficit
+/// smaller than eps is left alone) plus rounding, 1e-9 of the energy scale.
+fn assert_passive(name: &str, s: &Summary) {
+    let tol = 1e-6 + 1e-9 * s.max_e_in.max(1.0);
+    assert!(
+        s.min_margin_a >= -tol && s.min_margin_g >= -tol,
+        "{name}: harness margins {} / {} J (tol {tol})",
+        s.min_margin_a,
+        s.min_margin_g
+    );
+    assert!(
+        s.min_fmu_margin >= -tol,
+        "{name}: FMU margin output {}",
+        s.min_fmu_margin
+    );
+    // The E_in sent equals the harness's own recomputation; the effort predicted for each command equals
+    // the vehicle's effort at that command (exact PC).
+    assert!(
+        s.e_in_mismatch < 1e-9,
+        "{name}: e_in mismatch {}",
+        s.e_in_mismatch
+    );
+    assert!(
+        s.effort_mismatch < 1e-9,
+        "{name}: effort mismatch {}",
+        s.effort_mismatch
+    );
+    assert_eq!(s.n_incomplete, 0, "{name}");
+}
+
+fn approach(delay: f64, mode: &str) -> (Summary, Trace) {
+    let mut c = Config {
+        delay_ag: delay,
+        delay_ga: delay,
+        ..Config::default()
+    };
+    match mode {
+        "OFF" => {}
+        "DEV" => {
+            c.on_a = Some(0.0);
+            c.on_g = Some(0.0);
+            c.effort_mode = 1;
+            c.port = 0;
+        }
+        "TOTAL" => {
+            c.on_a = Some(0.0);
+            c.on_g = Some(0.0);
+            c.port = 0;
+        }
+        "VECTOR" => {
+            c.on_a = Some(0.0);
+            c.on_g = Some(0.0);
+            c.port = 1;
+        }
+        _ => unreachable!(),
+    }
+    let (s, tr) = run_reduced(&c);
+    if mode != "OFF" {
+        assert_passive(&format!("{mode} at {delay} s"), &s);
+    }
+    (s, tr)
+}
+
+/// Largest |x_rel| or |y_rel| in [a, b).
+fn peak(tr: &Trace, axis_y: bool, a: f64, b: f64) -> f64 {
+    tr.t.iter()
+        .enumerate()
+        .filter(|(_, t)| **t >= a && **t < b)
+        .map(|(i, _)| {
+            if axis_y {
+                tr.y_rel[i].abs()
+            } else {
+                tr.x_rel[i].abs()
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn no_tdpa_delay_margin_lies_between_0_8_and_0_9_s() {
+    // Small-signal scan (5 m initial offset in one axis, Z_sat and course limit wide so they are never
+    // reached): measured margin 0.80-0.81 s (x) and 0.82-0.83 s (y) with kp = kd = 1.5, ki = 0,
+    // T_f = 0.02 s.
+    let run = |t_delay: f64, axis_y: bool| {
+        let mut c = Config {
+            delay_ag: t_delay,
+            delay_ga: t_delay,
+            x0_a: 0.0,
+            y0_a: 0.0,
+            x0_g: if axis_y { 0.0 } else { 5.0 },
+            y0_g: if axis_y { 5.0 } else { 0.0 },
+            t_end: 150.0,
+            ..Config::default()
+        };
+        c.params.extend([
+            ("Z_sat_min_a", 1.0),
+            ("Z_sat_max_a", 60.0),
+            ("Z_sat_min_g", 1.0),
+            ("Z_sat_max_g", 60.0),
+            ("chi_max", 1.5),
+        ]);
+        let (_, tr) = run_reduced(&c);
+        (
+            peak(&tr, axis_y, 30.0, 60.0),
+            peak(&tr, axis_y, 120.0, 150.0),
+        )
+    };
+    // 0.80 s: both axes decay (measured x 0.45 -> 0.23 m, y 0.041 -> 1.3e-5 m).
+    let (x30, x120) = run(0.80, false);
+    assert!(x120 < 0.7 * x30, "x at 0.80 s: {x30} -> {x120}");
+    let (y30, y120) = run(0.80, true);
+    assert!(y120 < 1e-2 * y30, "y at 0.80 s: {y30} -> {y120}");
+    // 0.85 s: neither decays (measured x 2.78 -> 2.77 m limit cycle, y 0.45 -> 2.1 m growing).
+    let (x30, x120) = run(0.85, false);
+    assert!(
+        x120 > 0.9 * x30 && x120 > 1.0,
+        "x at 0.85 s: {x30} -> {x120}"
+    );
+    let (y30, y120) = run(0.85, true);
+    assert!(
+        y120 > 2.0 * y30 && y120 > 1.0,
+        "y at 0.85 s: {y30} -> {y120}"
+    );
+}
+
+#[test]
+fn off_converges_at_short_delay_cycles_at_0_9_s_and_does_not_converge_at_2_s() {
+    // Measured: 19.8 s at 0.1 s; 0.9 s: limit cycle 0.80 / 0.45 m after 60 s, RMS(V_cmd,a) 4.1 m/s;
+    // 2 s: never, 4.0 / 2.2 m, RMS 3.8 m/s.
+    let (s, _) = approach(0.1, "OFF");
+    let t = s.t_conv.expect("OFF converges at 0.1 s");
+    assert!((15.0..25.0).contains(&t), "{t}");
+    let (s, _) = approach(0.9, "OFF");
+    assert!(s.late_x > 0.3 && s.rms_vcmd_a > 2.0, "{s:?}");
+    let (s, _) = approach(2.0, "OFF");
+    assert!(s.t_conv.is_none(), "{s:?}");
+    assert!(
+        s.late_x > 2.0 && s.late_y > 1.0 && s.rms_vcmd_a > 2.0,
+        "{s:?}"
+    );
+}
+
+#[test]
+fn deviation_effort_freezes() {
+    // Measured: 199.15 m left after 120 s at every delay (the PC blocks every command).
+    for d in [0.1, 0.9, 2.0] {
+        let (s, _) = approach(d, "DEV");
+        assert!(s.t_conv.is_none() && s.final_d > 150.0, "DEV at {d}: {s:?}");
+        assert!(s.pc_duty_a > 0.9 && s.pc_duty_g > 0.9, "DEV at {d}: {s:?}");
+    }
+}
+
+#[test]
+fn total_effort_scalar_port_converges_at_0_9_s() {
+    // Measured: 40.9 s, 0.02 / 0.00 m after 60 s; PC duty 0.79 (aircraft) / 0.33 (ground).
+    let (s, _) = approach(0.9, "TOTAL");
+    let t = s.t_conv.expect("TOTAL converges at 0.9 s");
+    assert!((35.0..46.0).contains(&t), "{t}");
+    assert!(s.late_x < 0.1 && s.late_y < 0.1, "{s:?}");
+    assert!(s.pc_duty_a > 0.3, "{s:?}");
+}
+
+#[test]
+fn vector_port_converges_at_0_9_s_and_2_s() {
+    // Measured: 0.9 s: 43.1 s, 0.03 / 0.00 m; 2 s: 51.7 s, 0.71 / 0.00 m after 60 s.
+    let (s, _) = approach(0.9, "VECTOR");
+    let t = s.t_conv.expect("VECTOR converges at 0.9 s");
+    assert!((35.0..46.0).contains(&t), "{t}");
+    assert!(s.late_x < 0.1 && s.late_y < 0.1, "{s:?}");
+    let (s, _) = approach(2.0, "VECTOR");
+    let t = s.t_conv.expect("VECTOR converges at 2 s");
+    assert!((40.0..56.0).contains(&t), "{t}");
+    assert!(s.late_x < 1.0 && s.late_y < 0.6, "{s:?}");
+    // Closing with the PC on is limited by the ground vehicle's coasting (5.8 finding 4): slower than
+    // OFF's 19.8 s even at 0.1 s (measured 42.2 s).
+    let (s, _) = approach(0.1, "VECTOR");
+    let t = s.t_conv.expect("VECTOR converges at 0.1 s");
+    assert!((35.0..45.0).contains(&t), "{t}");
+}
+
+#[test]
+fn fig11_like_switch_on_stabilises_and_the_2d_port_removes_the_lateral_cycle() {
+    // Aligned start, no delay until 5 s, then 2 s one way; 5 m/s lateral pulse for 3 s at 5 s; PC (and
+    // a coordinated reset of both sides' energy accounts) at 30 s. Largest |x_rel| / |y_rel| in
+    // [75, 90) s, measured: OFF 4.3 / 6.4 m, scalar port 0.9 / 7.3 m, 2-D port 0.03 / 0.38 m.
+    let run = |mode: &str| {
+        let mut c = Config {
+            x0_a: 0.0,
+            y0_a: 0.0,
+            x0_g: 0.0,
+            y0_g: 0.0,
+            delay_step: Some((5.0, 2.0)),
+            gust: Some((5.0, 3.0, 5.0)),
+            t_end: 90.0,
+            t_late: 75.0,
+            port: if mode == "TOTAL" { 0 } else { 1 },
+            ..Config::default()
+        };
+        if mode != "OFF" {
+            c.on_a = Some(30.0);
+            c.on_g = Some(30.0);
+        }
+        let (s, tr) = run_reduced(&c);
+        if mode != "OFF" {
+            assert_passive(mode, &s);
+            assert_eq!(
+                (s.n_resets_a, s.n_resets_g),
+                (1, 1),
+                "{mode}: one reset per side"
+            );
+        }
+        (s, tr)
+    };
+    let (off, tr) = run("OFF");
+    // Without the PC the along-track oscillation that the lateral pulse excites builds up: peak in
+    // [25, 30) s versus [5, 10) s (measured 3.93 m versus 0.95 m).
+    let (p_early, p_late) = (peak(&tr, false, 5.0, 10.0), peak(&tr, false, 25.0, 30.0));
+    assert!(p_late > 2.0 * p_early, "growth {p_early} -> {p_late}");
+    assert!(off.late_x > 2.0 && off.late_y > 3.0, "{off:?}");
+    let (total, _) = run("TOTAL");
+    assert!(total.late_x < 1.5 && total.late_y > 3.0, "{total:?}");
+    let (vector, _) = run("VECTOR");
+    assert!(vector.late_x < 1.0 && vector.late_y < 0.5, "{vector:?}");
+}
+
+#[test]
+fn landing_state_machine_in_the_reduced_loop() {
+    // The aircraft's height follows h_des through a 1 s lag (|h_dot| <= 3 m/s), start at h_rel = 15 m.
+    // Measured: OFF lands at 31.0 s (0.1 s delay), never at 0.9 s (8 go-arounds in 120 s: the limit
+    // cycle keeps the relative speed above the gate); with the PC on it lands at every delay without a
+    // retry: scalar port 53.3 s, 2-D port 55.6 s at 0.9 s; 2-D port 59.4 s at 2 s.
+    let (s, _) = approach(0.1, "OFF");
+    let t = s.t_land.expect("OFF lands at 0.1 s");
+    assert!((25.0..40.0).contains(&t) && s.n_retry == 0, "{s:?}");
+    let (s, _) = approach(0.9, "OFF");
+    assert!(s.t_land.is_none() && s.n_retry >= 3, "{s:?}");
+    for (d, mode) in [(0.9, "TOTAL"), (0.9, "VECTOR"), (2.0, "VECTOR")] {
+        let (s, _) = approach(d, mode);
+        let t = s
+            .t_land
+            .unwrap_or_else(|| panic!("{mode} at {d} s lands: {s:?}"));
+        assert!(
+            (45.0..65.0).contains(&t) && s.n_retry == 0,
+            "{mode} at {d} s: {s:?}"
+        );
+        // Touchdown within the platform bounds of the state machine (1.5 m, 2.0 m).
+        assert!(
+            s.touchdown.0.abs() < 1.5 && s.touchdown.1.abs() < 2.0,
+            "{s:?}"
+        );
+    }
+}
