@@ -655,13 +655,11 @@ impl<M: Model> Instance<M> {
     /// by `fmi2ExitInitializationMode`.
     fn refresh(&mut self) {
         match self.state {
-            State::InitializationMode => {
-                if self.dirty || self.init_view.is_none() {
-                    let mut trial = self.model.clone();
-                    let ok = trial.initialize(self.start_time).is_ok();
-                    self.init_view = ok.then_some(trial);
-                    self.dirty = false;
-                }
+            State::InitializationMode if self.dirty || self.init_view.is_none() => {
+                let mut trial = self.model.clone();
+                let ok = trial.initialize(self.start_time).is_ok();
+                self.init_view = ok.then_some(trial);
+                self.dirty = false;
             }
             State::StepComplete if self.dirty => {
                 self.model.calculate(self.time);
