@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{3234254a-9de7-88ac-a348-0857c65e11dc}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{457ed0da-c7b5-8fe9-b913-423b5d97d44e}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -14,6 +14,9 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N/rad">
       <BaseUnit kg="1" m="1" s="-2" rad="-1"/>
@@ -149,289 +152,292 @@
     <ScalarVariable name="dT_cmd_dV" valueReference="28" description="Exact slope of T_cmd with respect to V_k_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd_applied" valueReference="29" description="Thrust command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_dh" valueReference="29" description="Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_cmd_applied" valueReference="30" description="Thrust command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_lat_cmd" valueReference="30" description="Commanded lateral force m*a_lat (positive turns towards increasing course)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_lat_cmd" valueReference="31" description="Commanded lateral force m*a_lat (positive turns towards increasing course)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_lat_dchi" valueReference="31" description="Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_lat_dchi" valueReference="32" description="Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="F_lat_cmd_applied" valueReference="32" description="Lateral force command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_lat_cmd_applied" valueReference="33" description="Lateral force command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Omega" valueReference="33" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Omega" valueReference="34" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="STE_dot_sp" valueReference="34" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="STE_dot_sp" valueReference="35" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="STE_dot_est" valueReference="35" description="TECS specific total energy rate estimate (filtered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="STE_dot_est" valueReference="36" description="TECS specific total energy rate estimate (filtered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="SEB_dot_sp" valueReference="36" description="TECS specific energy balance rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="SEB_dot_sp" valueReference="37" description="TECS specific energy balance rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="SEB_dot_est" valueReference="37" description="TECS specific energy balance rate estimate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="SEB_dot_est" valueReference="38" description="TECS specific energy balance rate estimate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="h_dot_sp" valueReference="38" description="TECS height-rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_dot_sp" valueReference="39" description="TECS height-rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_dot_sp" valueReference="39" description="TECS ground-speed-rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_dot_sp" valueReference="40" description="TECS ground-speed-rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_sp" valueReference="40" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_sp" valueReference="41" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_c" valueReference="41" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_c" valueReference="42" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="underspeed" valueReference="42" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="underspeed" valueReference="43" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_spec" valueReference="43" description="Specific total energy g*h + |v|^2/2 (ground velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_spec" valueReference="44" description="Specific total energy g*h + |v|^2/2 (ground velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_thrust" valueReference="44" description="Specific work of the thrust since t0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W_thrust" valueReference="45" description="Specific work of the thrust since t0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_aero" valueReference="45" description="Specific work of the aerodynamic force (drag) since t0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W_aero" valueReference="46" description="Specific work of the aerodynamic force (drag) since t0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="u_g" valueReference="46" description="Turbulence velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_g" valueReference="47" description="Turbulence velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_g" valueReference="47" description="Turbulence velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_g" valueReference="48" description="Turbulence velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="w_g" valueReference="48" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_g" valueReference="49" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u" valueReference="49" description="Dryden sigma_u = sigma_v at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_u" valueReference="50" description="Dryden sigma_u = sigma_v at the present height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w" valueReference="50" description="Dryden sigma_w at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_w" valueReference="51" description="Dryden sigma_w at the present height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="L_u" valueReference="51" description="Dryden scale L_u = L_v at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_u" valueReference="52" description="Dryden scale L_u = L_v at the present height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="L_w" valueReference="52" description="Dryden scale L_w at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_w" valueReference="53" description="Dryden scale L_w at the present height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_total_x" valueReference="53" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_total_x" valueReference="54" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_total_y" valueReference="54" description="Steady wind plus gust towards y (air velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_total_y" valueReference="55" description="Steady wind plus gust towards y (air velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="55" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="56" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.02" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="x0" valueReference="56" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0" valueReference="57" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y0" valueReference="57" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="y0" valueReference="58" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h0" valueReference="58" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h0" valueReference="59" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k0" valueReference="59" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_k0" valueReference="60" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="chi0" valueReference="60" description="Initial course" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chi0" valueReference="61" description="Initial course" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h_crash" valueReference="61" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_crash" valueReference="62" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="62" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass" valueReference="63" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="11"/>
     </ScalarVariable>
-    <ScalarVariable name="Jx" valueReference="63" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jx" valueReference="64" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.8244"/>
     </ScalarVariable>
-    <ScalarVariable name="Jy" valueReference="64" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jy" valueReference="65" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.135"/>
     </ScalarVariable>
-    <ScalarVariable name="Jz" valueReference="65" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jz" valueReference="66" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.759"/>
     </ScalarVariable>
-    <ScalarVariable name="Jxz" valueReference="66" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jxz" valueReference="67" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.1204"/>
     </ScalarVariable>
-    <ScalarVariable name="S_wing" valueReference="67" description="Wing area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_wing" valueReference="68" description="Wing area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.55"/>
     </ScalarVariable>
-    <ScalarVariable name="b" valueReference="68" description="Wing span" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b" valueReference="69" description="Wing span" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.8956"/>
     </ScalarVariable>
-    <ScalarVariable name="c" valueReference="69" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c" valueReference="70" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.18994"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="70" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="71" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="1.2682"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="71" description="Gravity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="72" description="Gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="C_D_p" valueReference="72" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_D_p" valueReference="73" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.043"/>
     </ScalarVariable>
-    <ScalarVariable name="C_n_p" valueReference="73" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_n_p" valueReference="74" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.069"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_x" valueReference="74" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_x" valueReference="75" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_y" valueReference="75" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_y" valueReference="76" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_h" valueReference="76" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_h" valueReference="77" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulence" valueReference="77" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turbulence" valueReference="78" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="turb_seed" valueReference="78" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turb_seed" valueReference="79" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t0" valueReference="79" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t0" valueReference="80" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_amp" valueReference="80" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_amp" valueReference="81" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_dir" valueReference="81" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_dir" valueReference="82" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_up" valueReference="82" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_up" valueReference="83" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_hold" valueReference="83" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_hold" valueReference="84" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_down" valueReference="84" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_down" valueReference="85" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="85" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="86" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MIN" valueReference="86" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MIN" valueReference="87" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MAX" valueReference="87" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MAX" valueReference="88" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_ALT_TC" valueReference="88" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_ALT_TC" valueReference="89" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_TAS_TC" valueReference="89" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_TAS_TC" valueReference="90" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_HRATE_FF" valueReference="90" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_HRATE_FF" valueReference="91" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_STE_R_TC" valueReference="91" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_STE_R_TC" valueReference="92" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="92" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="93" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_THR_DAMP" valueReference="93" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_THR_DAMP" valueReference="94" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="94" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="95" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="95" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="96" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="96" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="97" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="97" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="98" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="98" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="99" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_VERT_ACC" valueReference="99" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_VERT_ACC" valueReference="100" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="100" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="101" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="101" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="102" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MIN" valueReference="102" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MIN" valueReference="103" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MAX" valueReference="103" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MAX" valueReference="104" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="104" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="105" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="17"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="105" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="106" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="26"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="106" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="107" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="107" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="108" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_theta" valueReference="108" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_theta" valueReference="109" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-3"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_theta" valueReference="109" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_theta" valueReference="110" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="-0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_e_max" valueReference="110" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_e_max" valueReference="111" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_hold" valueReference="111" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_hold" valueReference="112" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_chi" valueReference="112" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_chi" valueReference="113" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_chi" valueReference="113" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_chi" valueReference="114" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_max" valueReference="114" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="phi_max" valueReference="115" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_phi" valueReference="115" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_phi" valueReference="116" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_phi" valueReference="116" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_phi" valueReference="117" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_phi" valueReference="117" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_phi" valueReference="118" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_a_max" valueReference="118" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_a_max" valueReference="119" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_bank_prot" valueReference="119" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_bank_prot" valueReference="120" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_rate_max" valueReference="120" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="roll_rate_max" valueReference="121" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_yaw_damper" valueReference="121" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_yaw_damper" valueReference="122" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_yaw_washout" valueReference="122" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_yaw_washout" valueReference="123" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_max" valueReference="123" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_max" valueReference="124" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>
@@ -488,6 +494,7 @@
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
+      <Unknown index="56"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5"/>
@@ -541,6 +548,7 @@
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
+      <Unknown index="56"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

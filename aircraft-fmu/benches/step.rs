@@ -4,7 +4,9 @@
 //! several repetitions of 60 s of simulated flight.
 //!
 //! Cases: steady flight (default parameters); the same with a master that writes `V_k_des` and reads
-//! `T_cmd` and `dT_cmd_dV` every step (the TDPA's use); moderate turbulence.
+//! `T_cmd` and `dT_cmd_dV` every step (the TDPA's use); moderate turbulence; and, for comparison only,
+//! steady flight with `dt_internal = 1/600 s` (not the default: the largest internal step below 2 ms that
+//! still splits 5, 10 and 20 ms communication steps into identical sub-steps).
 
 use aircraft_fmu as fmi;
 use std::ffi::CString;
@@ -16,8 +18,11 @@ const REPS: usize = 7;
 
 struct Fmu(fmi2_export::ffi::Fmi2Component);
 
+/// Default internal step marker for [`Fmu::new`].
+const DEFAULT_DT: f64 = 0.0;
+
 impl Fmu {
-    fn new(turbulence: i32) -> Self {
+    fn new(turbulence: i32, dt_internal: f64) -> Self {
         let name = CString::new("bench").unwrap();
         let guid = CString::new(aircraft_fmu::__fmi2_meta().guid.clone()).unwrap();
         // SAFETY: valid C strings; NULL callbacks and resource location are allowed by the layer.
@@ -37,6 +42,10 @@ impl Fmu {
         // SAFETY: c is a live instance; arrays of length 1.
         unsafe {
             assert_eq!(fmi::fmi2SetInteger(c, &vr_turb, 1, &turbulence), 0);
+            if dt_internal != DEFAULT_DT {
+                let vr_dt = aircraft_fmu_vr("dt_internal");
+                assert_eq!(fmi::fmi2SetReal(c, &vr_dt, 1, &dt_internal), 0);
+            }
             assert_eq!(fmi::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
             assert_eq!(fmi::fmi2EnterInitializationMode(c), 0);
             assert_eq!(fmi::fmi2ExitInitializationMode(c), 0);
@@ -57,8 +66,8 @@ fn aircraft_fmu_vr(name: &str) -> u32 {
 }
 
 /// Run 60 s; returns wall time in ns.
-fn run(turbulence: i32, with_io: bool) -> f64 {
-    let fmu = Fmu::new(turbulence);
+fn run(turbulence: i32, with_io: bool, dt_internal: f64) -> f64 {
+    let fmu = Fmu::new(turbulence, dt_internal);
     let vr_in = [aircraft_fmu_vr("V_k_des")];
     let vr_out = [aircraft_fmu_vr("T_cmd"), aircraft_fmu_vr("dT_cmd_dV")];
     let mut out = [0.0f64; 2];
@@ -93,17 +102,24 @@ fn main() {
         "Aircraft FMU: {STEPS} x fmi2DoStep(h = {H} s) = {} s of flight, dt_internal = 1 ms (10 RK4 sub-steps per step), {REPS} repetitions",
         STEPS as f64 * H
     );
-    for (label, turb, io) in [
-        ("steady flight, doStep only", 0, false),
+    for (label, turb, io, dti) in [
+        ("steady flight, doStep only", 0, false, DEFAULT_DT),
         (
             "steady flight + SetReal(V_k_des) + GetReal(T_cmd, dT_cmd_dV) per step",
             0,
             true,
+            DEFAULT_DT,
         ),
-        ("moderate turbulence, doStep only", 2, false),
+        ("moderate turbulence, doStep only", 2, false, DEFAULT_DT),
+        (
+            "(comparison) steady flight, dt_internal = 1/600 s, doStep only",
+            0,
+            false,
+            1.0 / 600.0,
+        ),
     ] {
-        let _ = run(turb, io); // warm-up
-        let mut v: Vec<f64> = (0..REPS).map(|_| run(turb, io)).collect();
+        let _ = run(turb, io, dti); // warm-up
+        let mut v: Vec<f64> = (0..REPS).map(|_| run(turb, io, dti)).collect();
         v.sort_by(f64::total_cmp);
         let per = |ns: f64| ns / STEPS as f64;
         let (best, med) = (per(v[0]), per(v[REPS / 2]));

@@ -1,8 +1,18 @@
 //! The full state derivative: wind -> air data -> aerodynamic forces and moments ([`crate::forces`]) +
 //! propeller ([`crate::propulsion`]) + gravity -> rigid body ([`crate::kinematics`]).
+//!
+//! Hot path: the derivative is evaluated four times per internal step (RK4), so whatever is constant
+//! over the step (the held actuators folded into the coefficients, [`Held`]) is computed once per step,
+//! and the stages obtain their flow angles and stall-blend exponential from a nearby reference flow
+//! state by short series ([`StageRef`]) instead of `atan2`, `asin` and `exp`.
 
-use crate::forces::{AirRef, Surfaces, aero_forces_moments, air_data_near};
-use crate::kinematics::{M3, State, V3, ix, mul, mul_t, rigid_body_derivative, rot_body_to_ned};
+use crate::forces::{
+    AeroHeld, AeroModel, AirData, AirRef, SIGMA_SERIES_MAX, SigmaSeries, Surfaces, air_data_near,
+    air_data_series,
+};
+use crate::kinematics::{
+    M3, State, V3, add_applied_loads, ix, mul, mul_t, rigid_body_kinematics, rot_body_to_ned,
+};
 use crate::params::Airframe;
 use crate::propulsion::Propulsion;
 
@@ -25,6 +35,33 @@ pub fn air_relative_velocity(x: &State, rot: &M3, wind_ned: V3, turb_body: V3) -
     ]
 }
 
+/// Everything the derivative needs that is constant over one internal step (the actuators are held):
+/// the aerodynamic model with the control-surface terms folded in ([`AeroHeld`]) and the motor term of
+/// the rotor-speed equation at the held throttle ([`Propulsion::motor_term`]). Built once per step, so
+/// the four RK4 stages evaluate only what depends on the state.
+#[derive(Debug, Clone, Copy)]
+pub struct Held<'a> {
+    pub aero: AeroHeld<'a>,
+    pub prop_c0: f64,
+}
+
+impl<'a> Held<'a> {
+    pub fn new(aero: &'a AeroModel, prop: &Propulsion, act: &Actuators) -> Self {
+        Held {
+            aero: aero.hold(&act.surfaces),
+            prop_c0: prop.motor_term(act.delta_t),
+        }
+    }
+}
+
+/// Flow reference for the series of [`derivative_held`]: an exactly evaluated nearby flow state and the
+/// stall blend's Taylor polynomial about it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StageRef {
+    pub air: AirRef,
+    pub sigma: SigmaSeries,
+}
+
 /// `dx = f(x, actuators, wind)`. `wind_ned` is the steady wind plus the discrete gust (air velocity in
 /// NED), `turb_body` the Dryden turbulence in body axes. The two work integrals get the specific power of
 /// the thrust (`T u_r / m`) and of the aerodynamic force (`F_aero . v_air / m`); in still air their sum is
@@ -39,54 +76,100 @@ pub fn derivative(
     turb_body: V3,
     dx: &mut State,
 ) {
-    derivative_near(af, prop, x, act, wind_ned, turb_body, dx, &mut None);
+    let aero = AeroModel::new(af);
+    let held = Held::new(&aero, prop, act);
+    let wind = (wind_ned != [0.0; 3]).then_some(wind_ned);
+    derivative_held(af, prop, &held, x, wind, turb_body, dx, &mut None);
 }
 
-/// [`derivative`] for the stages of one RK4 step: the first call stores its air data in `air_ref`, the
-/// later stages take their angle of attack from it (see [`air_data_near`]). Same result to 1e-19 rad.
+/// [`derivative`] with the step's [`Held`] constants, for the RK4 stages (`wind_ned = None`: no wind). The flow angles and the stall
+/// blend come from the reference `stage_ref` by series when the flow is close to it
+/// ([`air_data_series`], [`SigmaSeries`]); otherwise (or without a reference) they are evaluated with
+/// `atan2`, `asin` and `exp`, and that stage becomes the new reference.
+/// The angles change by about 1e-4 rad per internal step, so a reference serves many stages. Same result
+/// to rounding. Returns the rotation body -> NED of `x`.
 #[allow(clippy::too_many_arguments)]
-#[inline]
-pub fn derivative_near(
+#[inline(always)]
+pub fn derivative_held(
     af: &Airframe,
     prop: &Propulsion,
+    held: &Held<'_>,
     x: &State,
-    act: &Actuators,
-    wind_ned: V3,
+    wind_ned: Option<V3>,
     turb_body: V3,
     dx: &mut State,
-    air_ref: &mut Option<AirRef>,
-) {
+    stage_ref: &mut Option<StageRef>,
+) -> M3 {
     let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
-    let vr = air_relative_velocity(x, &rot, wind_ned, turb_body);
-    let (ad, sb) = air_data_near(vr[0], vr[1], vr[2], air_ref.as_ref());
-    if air_ref.is_none() {
-        *air_ref = Some(AirRef::new(ad, sb));
+    rigid_body_kinematics(af, x, &rot, dx);
+    let vr = match wind_ned {
+        Some(w) => air_relative_velocity(x, &rot, w, turb_body),
+        // No wind: nothing to rotate.
+        None => [
+            x[ix::U] - turb_body[0],
+            x[ix::V] - turb_body[1],
+            x[ix::W] - turb_body[2],
+        ],
+    };
+    let mut near = None;
+    if let Some(s) = stage_ref.as_ref()
+        && let Some((ad, d)) = air_data_series(vr[0], vr[1], vr[2], &s.air)
+        && (af.m_blend * d).abs() <= SIGMA_SERIES_MAX
+    {
+        near = Some((ad, s.sigma.eval(d)));
     }
-    let (fa, ma) = aero_forces_moments(af, &ad, x[ix::P], x[ix::Q], x[ix::R], &act.surfaces);
-    let pr = prop.forward(act.delta_t, ad.va);
-    // Gravity in body axes: R^T (0, 0, m g) is m g times the third row of R.
-    let mg = af.mass * af.g;
-    let f = [
-        fa[0] + pr.thrust + mg * rot[2][0],
-        fa[1] + mg * rot[2][1],
-        fa[2] + mg * rot[2][2],
+    let (ad, sigma) = match near {
+        Some(v) => v,
+        None => new_reference(af, vr, stage_ref),
+    };
+    let a = held.aero.eval(&ad, x[ix::P], x[ix::Q], x[ix::R]);
+    let pr = prop.forward_held(held.prop_c0, ad.va, ad.v2);
+    let thrust_m = pr.thrust * af.inv_mass;
+    // The propeller torque reacts on the airframe about body x (l - Q_p, reference 1.3), through the
+    // inverse inertia into roll and yaw. The stall-blend part of the force is added last (it is the
+    // end of the longest dependency chain).
+    add_applied_loads(
+        [a.f0[0] + thrust_m, a.f0[1], a.f0[2]],
+        [sigma * a.fs[0], 0.0, sigma * a.fs[2]],
+        [
+            a.w[0] - af.g3 * pr.torque,
+            a.w[1],
+            a.w[2] - af.g4 * pr.torque,
+        ],
+        dx,
+    );
+    let fa = [
+        a.f0[0] + sigma * a.fs[0],
+        a.f0[1],
+        a.f0[2] + sigma * a.fs[2],
     ];
-    // The propeller torque reacts on the airframe about body x (l - Q_p, reference 1.3).
-    let m = [ma[0] - pr.torque, ma[1], ma[2]];
-    rigid_body_derivative(af, x, &rot, f, m, dx);
-    let inv_m = af.inv_mass;
-    dx[ix::W_THRUST] = pr.thrust * vr[0] * inv_m;
-    dx[ix::W_AERO] = (fa[0] * vr[0] + fa[1] * vr[1] + fa[2] * vr[2]) * inv_m;
+    dx[ix::W_THRUST] = thrust_m * vr[0];
+    dx[ix::W_AERO] = fa[0] * vr[0] + fa[1] * vr[1] + fa[2] * vr[2];
+    rot
 }
 
-/// Inertial (NED) acceleration at the state `x` from its derivative `dx`: `R (v_dot_b + omega x v_b)`.
+/// The flow state of `vr` with the full functions, stored as the new reference (cold path of
+/// [`derivative_held`]). Returns the air data and the stall blend.
+#[cold]
+#[inline(never)]
+fn new_reference(af: &Airframe, vr: V3, stage_ref: &mut Option<StageRef>) -> (AirData, f64) {
+    let (ad, sb) = air_data_near(vr[0], vr[1], vr[2], None);
+    let sigma = SigmaSeries::new(af, ad.alpha);
+    *stage_ref = Some(StageRef {
+        air: AirRef::new(ad, sb),
+        sigma,
+    });
+    (ad, sigma.c[0])
+}
+
+/// Inertial (NED) acceleration at the state `x` from its derivative `dx` and its rotation body -> NED:
+/// `R (v_dot_b + omega x v_b)`.
 #[inline]
-pub fn inertial_acceleration(x: &State, dx: &State) -> V3 {
-    let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
+pub fn inertial_acceleration(x: &State, rot: &M3, dx: &State) -> V3 {
     let (u, v, w) = (x[ix::U], x[ix::V], x[ix::W]);
     let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
     mul(
-        &rot,
+        rot,
         [
             dx[ix::U] + q * w - r * v,
             dx[ix::V] + r * u - p * w,

@@ -35,7 +35,7 @@ pub type M3 = [[f64; 3]; 3];
 
 /// Rotation body -> NED from a (not necessarily unit) quaternion `e = (e0, e1, e2, e3)` (Beard & McLain
 /// eq. B.3). Within an RK4 stage the quaternion is used as integrated; it is renormalised after each step.
-#[inline]
+#[inline(always)]
 pub fn rot_body_to_ned(e0: f64, e1: f64, e2: f64, e3: f64) -> M3 {
     let (e00, e11, e22, e33) = (e0 * e0, e1 * e1, e2 * e2, e3 * e3);
     [
@@ -58,7 +58,7 @@ pub fn rot_body_to_ned(e0: f64, e1: f64, e2: f64, e3: f64) -> M3 {
 }
 
 /// `R v`.
-#[inline]
+#[inline(always)]
 pub fn mul(r: &M3, v: V3) -> V3 {
     [
         r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
@@ -68,7 +68,7 @@ pub fn mul(r: &M3, v: V3) -> V3 {
 }
 
 /// `R^T v`.
-#[inline]
+#[inline(always)]
 pub fn mul_t(r: &M3, v: V3) -> V3 {
     [
         r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
@@ -112,17 +112,13 @@ pub fn psi_of(e: &[f64]) -> f64 {
 }
 
 /// Derivative of the 13 rigid-body states (Beard & McLain eqs. 3.14-3.17 with the quaternion form B.1),
-/// given the rotation of the current stage, the total body force (gravity included), N, and the body
-/// moment, N m. Writes `dx[0..13]`; the work integrals are filled by the caller.
-#[inline]
-pub fn rigid_body_derivative(
-    af: &crate::params::Airframe,
-    x: &State,
-    rot: &M3,
-    f: V3,
-    m: V3,
-    dx: &mut State,
-) {
+/// in two parts. This first part needs only the state and its rotation: position and attitude rates,
+/// and the accelerations without the applied loads (`-omega x v` plus gravity `R^T (0, 0, g)`, and the
+/// gyroscopic terms of book p. 36 with the precomputed Gamma constants). [`add_applied_loads`] then adds
+/// the specific force and the angular acceleration of the applied moment. Writes `dx[0..13]`; the work
+/// integrals are filled by the caller.
+#[inline(always)]
+pub fn rigid_body_kinematics(af: &crate::params::Airframe, x: &State, rot: &M3, dx: &mut State) {
     let (u, v, w) = (x[ix::U], x[ix::V], x[ix::W]);
     let (e0, e1, e2, e3) = (x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
     let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
@@ -131,20 +127,35 @@ pub fn rigid_body_derivative(
     dx[ix::PN] = pd[0];
     dx[ix::PE] = pd[1];
     dx[ix::PD] = pd[2];
-    // Translation: v_dot = -omega x v + f/m.
-    let inv_m = af.inv_mass;
-    dx[ix::U] = r * v - q * w + f[0] * inv_m;
-    dx[ix::V] = p * w - r * u + f[1] * inv_m;
-    dx[ix::W] = q * u - p * v + f[2] * inv_m;
+    // Translation: v_dot = -omega x v + R^T (0, 0, g) + f/m (f added later).
+    let g = af.g;
+    dx[ix::U] = r * v - q * w + g * rot[2][0];
+    dx[ix::V] = p * w - r * u + g * rot[2][1];
+    dx[ix::W] = q * u - p * v + g * rot[2][2];
     // Attitude: e_dot = 1/2 Omega(p, q, r) e.
     dx[ix::E0] = 0.5 * (-p * e1 - q * e2 - r * e3);
     dx[ix::E1] = 0.5 * (p * e0 + r * e2 - q * e3);
     dx[ix::E2] = 0.5 * (q * e0 - r * e1 + p * e3);
     dx[ix::E3] = 0.5 * (r * e0 + q * e1 - p * e2);
-    // Rotation (book p. 36 with the precomputed Gamma constants).
-    dx[ix::P] = af.g1 * p * q - af.g2 * q * r + af.g3 * m[0] + af.g4 * m[2];
-    dx[ix::Q] = af.g5 * p * r - af.g6 * (p * p - r * r) + m[1] * af.inv_jy;
-    dx[ix::R] = af.g7 * p * q - af.g1 * q * r + af.g4 * m[0] + af.g8 * m[2];
+    // Rotation: gyroscopic terms (the applied moment is added later).
+    dx[ix::P] = af.g1 * p * q - af.g2 * q * r;
+    dx[ix::Q] = af.g5 * p * r - af.g6 * (p * p - r * r);
+    dx[ix::R] = af.g7 * p * q - af.g1 * q * r;
+}
+
+/// Second part of the rigid-body derivative (see [`rigid_body_kinematics`]): add the specific applied
+/// force (aerodynamics and thrust, body axes), N/kg, given as `f0 + f1` (`f1` is added last: the caller
+/// puts the end of its longest dependency chain there), and the angular acceleration of the applied
+/// moment, rad/s^2 (the moment premultiplied by the inverse inertia: `Gamma_3 l + Gamma_4 n`, `m / Jy`,
+/// `Gamma_4 l + Gamma_8 n`, book p. 36).
+#[inline(always)]
+pub fn add_applied_loads(f0: V3, f1: V3, w: V3, dx: &mut State) {
+    dx[ix::U] = (dx[ix::U] + f0[0]) + f1[0];
+    dx[ix::V] = (dx[ix::V] + f0[1]) + f1[1];
+    dx[ix::W] = (dx[ix::W] + f0[2]) + f1[2];
+    dx[ix::P] += w[0];
+    dx[ix::Q] += w[1];
+    dx[ix::R] += w[2];
 }
 
 /// Renormalise the quaternion part of the state (after each RK4 step, reference 1.3).
@@ -167,23 +178,42 @@ pub fn normalize_quaternion(x: &mut State) {
 /// One classical RK4 step of `x_dot = f(t, x)`. The closure writes the derivative into its last
 /// argument; it is called with stage times `t`, `t + dt/2`, `t + dt/2`, `t + dt`. Returns the first
 /// stage's derivative (the "measurement" at the start of the step). No allocation.
-#[inline]
-pub fn rk4<F: FnMut(f64, &State, &mut State)>(t: f64, x: &mut State, dt: f64, mut f: F) -> State {
+#[inline(always)]
+pub fn rk4<F: FnMut(f64, &State, &mut State)>(t: f64, x: &mut State, dt: f64, f: F) -> State {
+    rk4_reading::<0, NS, F>(t, x, dt, f)
+}
+
+/// [`rk4`] for a derivative that reads only the components `LO..HI` of its state argument: the
+/// intermediate stage states are formed only there (the other components of the stage state hold `x`).
+/// For the aircraft, whose derivative does not depend on the position or the work integrals, that is
+/// `U..=R`. The result is the same as [`rk4`]'s.
+///
+/// Always inlined, with the derivative closure inlined into it by the caller (`#[inline(always)]`): the
+/// stage states and derivatives then stay in registers instead of going through memory, where the
+/// mixed widths of the vectorised stage arithmetic and the scalar derivative code defeat the CPU's
+/// store-to-load forwarding (measured: about a third of the step time was such stalls).
+#[inline(always)]
+pub fn rk4_reading<const LO: usize, const HI: usize, F: FnMut(f64, &State, &mut State)>(
+    t: f64,
+    x: &mut State,
+    dt: f64,
+    mut f: F,
+) -> State {
     let mut k1 = [0.0; NS];
     let mut k2 = [0.0; NS];
     let mut k3 = [0.0; NS];
     let mut k4 = [0.0; NS];
-    let mut xs = [0.0; NS];
+    let mut xs = *x;
     f(t, x, &mut k1);
-    for i in 0..NS {
+    for i in LO..HI {
         xs[i] = x[i] + 0.5 * dt * k1[i];
     }
     f(t + 0.5 * dt, &xs, &mut k2);
-    for i in 0..NS {
+    for i in LO..HI {
         xs[i] = x[i] + 0.5 * dt * k2[i];
     }
     f(t + 0.5 * dt, &xs, &mut k3);
-    for i in 0..NS {
+    for i in LO..HI {
         xs[i] = x[i] + dt * k3[i];
     }
     f(t + dt, &xs, &mut k4);

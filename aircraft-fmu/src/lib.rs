@@ -14,7 +14,11 @@
 //!    step unless an input was written or the step size changed): TECS thrust command and elevator,
 //!    course/roll loops, throttle from the inverse propeller model.
 //! 2. A new turbulence sample is drawn (held over the step).
-//! 3. RK4 advances the airframe with the actuators held; the gust is evaluated at the stage times.
+//! 3. RK4 advances the airframe with the actuators held; the gust is evaluated at the stage times. Hot
+//!    path (see [`dynamics`]): the held actuators are folded into the model once per step
+//!    ([`dynamics::Held`]), the stages take their flow angles and stall blend from short series about a
+//!    nearby reference flow state ([`dynamics::StageRef`], saved with the state), and the whole step is
+//!    inlined so the stage states stay in registers; the result equals the plain evaluation to rounding.
 //! 4. The controller states advance (integrators, filters) with the measurements of the step start
 //!    (the accelerations come from RK4's first stage).
 //! 5. The law is evaluated again at the new state: every output, including the effort model, describes
@@ -43,9 +47,12 @@ pub mod tecs;
 pub mod trim;
 pub mod wind;
 
-use dynamics::{Actuators, air_relative_velocity, derivative_near, inertial_acceleration};
+use dynamics::{
+    Actuators, Held, StageRef, air_relative_velocity, derivative_held, inertial_acceleration,
+};
 use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
-use kinematics::{State, V3, ix, mul, normalize_quaternion, rk4, rot_body_to_ned};
+use forces::AeroModel;
+use kinematics::{State, V3, ix, mul, normalize_quaternion, rk4_reading, rot_body_to_ned};
 use lateral::{LateralOut, LateralParams, LateralState};
 use params::Airframe;
 use propulsion::Propulsion;
@@ -119,6 +126,8 @@ pub struct Law {
     pub v_rel: V3,
     /// Wind (steady + gust) in NED at this instant, m/s.
     pub wind_ned: V3,
+    /// Body yaw rate at this instant, rad/s (for the yaw-damper washout update).
+    pub r: f64,
 }
 
 /// The Aircraft model: parameters, inputs, airframe, state, controllers and the cached law.
@@ -127,8 +136,12 @@ pub struct Aircraft {
     pub p: Params,
     pub u: Inputs,
     af: Airframe,
+    aero: AeroModel,
     prop: Propulsion,
     table: TrimTable,
+    /// Flow reference of the RK4 stages' series (see [`dynamics::derivative_held`]); part of the saved
+    /// state so that a restored run repeats bit for bit.
+    flow_ref: Option<StageRef>,
     x: State,
     t: f64,
     tecs: TecsState,
@@ -300,7 +313,13 @@ impl Aircraft {
             self.wind_steady[1] + gn[1],
             self.wind_steady[2] + gn[2],
         ];
-        let vr = air_relative_velocity(x, &rot, wind_ned, self.dryden.gust);
+        let turb = self.dryden.gust;
+        let vr = if wind_ned == [0.0; 3] {
+            // No wind: nothing to rotate.
+            [x[ix::U] - turb[0], x[ix::V] - turb[1], x[ix::W] - turb[2]]
+        } else {
+            air_relative_velocity(x, &rot, wind_ned, turb)
+        };
         let va = (vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]).sqrt();
         let v_k = (v_ned[0] * v_ned[0] + v_ned[1] * v_ned[1]).sqrt();
         let chi = fastmath::atan2(v_ned[1], v_ned[0]);
@@ -353,17 +372,18 @@ impl Aircraft {
             },
             delta_t: self.prop.throttle_for_thrust(to.t_cmd, va),
         };
-        self.law = Law {
-            meas,
-            tecs: to,
-            lat: lo,
-            act,
-            v_ned,
-            chi,
-            phi,
-            v_rel: vr,
-            wind_ned,
-        };
+        // Field by field: the law is large, and this is the hot path (no temporary copy).
+        let law = &mut self.law;
+        law.meas = meas;
+        law.tecs = to;
+        law.lat = lo;
+        law.act = act;
+        law.v_ned = v_ned;
+        law.chi = chi;
+        law.phi = phi;
+        law.v_rel = vr;
+        law.wind_ned = wind_ned;
+        law.r = x[ix::R];
         self.law_dt = dt;
         self.law_stale = false;
     }
@@ -543,6 +563,12 @@ impl Model for Aircraft {
             |m| m.law.tecs.dt_cmd_dv,
         )
         .unit("N.s/m");
+        t.real_output(
+            "dT_cmd_dh",
+            "Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)",
+            |m| m.law.tecs.dt_cmd_dh,
+        )
+        .unit("N/m");
         t.real_output(
             "T_cmd_applied",
             "Thrust command used in the first internal step of the last communication step",
@@ -1174,6 +1200,8 @@ impl Model for Aircraft {
         x[ix::PN] = p.x0;
         x[ix::PE] = p.y0;
         x[ix::PD] = -p.h0;
+        self.aero = AeroModel::new(&af);
+        self.flow_ref = None;
         self.af = af;
         self.prop = prop;
         self.table = table;
@@ -1258,26 +1286,45 @@ impl Model for Aircraft {
             self.inputs_written = false;
         }
         self.gains_for(dt);
-        let law = self.law;
+        // The law is borrowed, not copied, while the state and the controller states advance.
+        let law = &self.law;
         // New turbulence sample for this step (zero-order hold over the RK4 stages).
         let turb = if self.dryden.intensity > 0 {
             self.dryden.step(dt, law.meas.v_a, law.meas.h)
         } else {
             [0.0; 3]
         };
-        let x0 = self.x;
-        let (af, prop, gust, ws) = (&self.af, &self.prop, &self.p.gust, self.wind_steady);
-        let act = law.act;
-        let mut air_ref = None;
-        let k1 = rk4(t, &mut self.x, dt, |ts, xs, dx| {
+        let (af, prop) = (&self.af, &self.prop);
+        let held = Held::new(&self.aero, prop, &law.act);
+        let flow_ref = &mut self.flow_ref;
+        // Wind (steady + gust) at the stage times t, t + dt/2 (twice), t + dt; None in still air.
+        let (ws, gust) = (self.wind_steady, &self.p.gust);
+        let wind_at = |ts: f64| {
             let gn = gust.ned(ts);
             let w = [ws[0] + gn[0], ws[1] + gn[1], ws[2] + gn[2]];
-            derivative_near(af, prop, xs, &act, w, turb, dx, &mut air_ref);
-        });
+            (w != [0.0; 3]).then_some(w)
+        };
+        let wind_mid = wind_at(t + 0.5 * dt);
+        let winds = [wind_at(t), wind_mid, wind_mid, wind_at(t + dt)];
+        // Inertial acceleration at the step start for the filters (RK4's first stage = accelerometer).
+        let mut a = [0.0; 3];
+        let mut stage = 0;
+        // The derivative reads the velocities, attitude and rates only (not position, not work).
+        rk4_reading::<{ ix::U }, { ix::R + 1 }, _>(
+            t,
+            &mut self.x,
+            dt,
+            #[inline(always)]
+            |_, xs, dx| {
+                let rot = derivative_held(af, prop, &held, xs, winds[stage], turb, dx, flow_ref);
+                if stage == 0 {
+                    a = inertial_acceleration(xs, &rot, dx);
+                }
+                stage += 1;
+            },
+        );
         normalize_quaternion(&mut self.x);
 
-        // Measurements at the step start for the filters (RK4's first stage = accelerometer).
-        let a = inertial_acceleration(&x0, &k1);
         let m = &law.meas;
         let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
         let ste_dot_raw = m.g * m.h_dot + m.v_k * v_dot_raw;
@@ -1293,12 +1340,13 @@ impl Model for Aircraft {
             self.k_v,
             dt,
         );
+        // The yaw rate at the step start is the law's (the law was evaluated at that state).
         lateral::update(
             &self.p.lat,
             &mut self.lat,
             &law.lat,
             law.phi,
-            x0[ix::R],
+            law.r,
             self.af.g,
             self.k_wash,
             dt,

@@ -97,6 +97,34 @@ impl Propulsion {
         self.aq * omega * omega + self.bq * va * omega + self.cq * va * va
     }
 
+    /// The part of the rotor-speed equation's constant term that the throttle sets,
+    /// `K_Q i0 - K_Q V_max delta_t / R` (constant while the throttle is held).
+    #[inline]
+    pub fn motor_term(&self, delta_t: f64) -> f64 {
+        self.kq_i0 - self.kq_r * self.v_max * delta_t
+    }
+
+    /// [`Propulsion::forward`] with the held [`Propulsion::motor_term`] `c0` and `V_a^2` supplied (the RK4
+    /// stages of one step share the throttle). Same result to rounding.
+    #[inline(always)]
+    pub fn forward_held(&self, c0: f64, va: f64, v2: f64) -> PropOut {
+        let a = self.aq;
+        let b = self.bq * va + self.kq2_r;
+        let c = self.cq * v2 + c0;
+        let omega = if c >= 0.0 {
+            0.0
+        } else {
+            -2.0 * c / (b + (b * b - 4.0 * a * c).sqrt())
+        };
+        let vo = va * omega;
+        let o2 = omega * omega;
+        PropOut {
+            thrust: self.at * o2 + self.bt * vo + self.ct * v2,
+            torque: self.aq * o2 + self.bq * vo + self.cq * v2,
+            omega,
+        }
+    }
+
     /// Forward model: thrust, torque and rotor speed.
     #[inline]
     pub fn forward(&self, delta_t: f64, va: f64) -> PropOut {

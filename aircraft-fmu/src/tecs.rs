@@ -183,6 +183,10 @@ pub struct TecsOut {
     pub t_cmd: f64,
     /// Exact slope of `t_cmd` with respect to `V_k_des` (0 when a limit acts), N/(m/s).
     pub dt_cmd_dv: f64,
+    /// Exact slope of `t_cmd` with respect to `h_des` (0 when a limit acts), N/m: the landing state
+    /// machine moves `h_des` in the same step as the speed command, and the passivity controller must
+    /// know the effort of both changes.
+    pub dt_cmd_dh: f64,
     pub theta_sp_unc: f64,
     pub theta_sp: f64,
     pub delta_e: f64,
@@ -227,9 +231,11 @@ pub fn evaluate(
     let vdot_active = v_dot_sp != v_dot_unc;
 
     // 3. Height-rate setpoint.
-    let h_ref_dot = ((h_des - s.h_ref) * p.inv_alt_tc).clamp(-p.sink_r_sp, p.clmb_r_sp);
-    let h_dot_sp =
-        ((s.h_ref - m.h) * p.inv_alt_tc + p.hrate_ff * h_ref_dot).clamp(-p.sink_max, p.clmb_max);
+    let h_ref_dot_unc = (h_des - s.h_ref) * p.inv_alt_tc;
+    let h_ref_dot = h_ref_dot_unc.clamp(-p.sink_r_sp, p.clmb_r_sp);
+    let h_dot_unc = (s.h_ref - m.h) * p.inv_alt_tc + p.hrate_ff * h_ref_dot;
+    let h_dot_sp = h_dot_unc.clamp(-p.sink_max, p.clmb_max);
+    let h_active = h_ref_dot != h_ref_dot_unc || h_dot_sp != h_dot_unc;
 
     // 4. Specific energy rates.
     let spe_dot_sp = g * h_dot_sp;
@@ -246,8 +252,8 @@ pub fn evaluate(
     let t_ff = m.trim.thrust + m.trim.d_ind * tan2;
     let k_e = m.mass * inv_vk; // N per (m^2/s^3)
     let inv_k_e = vk * m.inv_mass;
-    let (t_unc, t_blend, t_cmd, dt_cmd_dv) = match thrust_hold {
-        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0),
+    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh) = match thrust_hold {
+        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0, 0.0),
         None => {
             let t_unc =
                 t_ff + k_e * (ste_dot_sp + p.thr_damp * (ste_dot_sp - ste_dot_est)) + s.i_thr;
@@ -261,7 +267,14 @@ pub fn evaluate(
             } else {
                 (1.0 - r) * (1.0 - r) * k_e * (1.0 + p.thr_damp) * m.v_k * p.inv_tas_tc
             };
-            (t_unc, t_blend, t_cmd, slope)
+            //    d t_cmd / d h_des through h_ref_dot (1/ALT_TC), h_dot_sp (HRATE_FF), SPE (g), the
+            //    thrust law and the blend.
+            let slope_h = if h_active || ste_active || sat {
+                0.0
+            } else {
+                (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
+            };
+            (t_unc, t_blend, t_cmd, slope, slope_h)
         }
     };
 
@@ -310,6 +323,7 @@ pub fn evaluate(
         t_blend,
         t_cmd,
         dt_cmd_dv,
+        dt_cmd_dh,
         theta_sp_unc,
         theta_sp,
         delta_e,

@@ -69,10 +69,12 @@ pub fn w20(intensity: i32) -> f64 {
 pub fn low_altitude_scales(h: f64, intensity: i32) -> DrydenScales {
     let h_ft = (h / FT).clamp(10.0, 1000.0);
     let base = 0.177 + 0.000823 * h_ft;
-    let lnb = base.ln();
-    let l_uv = h_ft / (1.2 * lnb).exp() * FT;
+    // base^1.2 = base base^0.2 and base^0.4 = (base^0.2)^2 from one power.
+    let p02 = (0.2 * base.ln()).exp();
+    let p04 = p02 * p02;
+    let l_uv = h_ft / (base * p02) * FT;
     let sigma_w = 0.1 * w20(intensity);
-    let sigma_uv = sigma_w / (0.4 * lnb).exp();
+    let sigma_uv = sigma_w / p04;
     DrydenScales {
         sigma_u: sigma_uv,
         sigma_v: sigma_uv,
@@ -110,11 +112,42 @@ pub fn g_n(n: u32, x: f64) -> f64 {
     }
 }
 
+/// `[g_0(x), g_1(x), g_2(x)]` of [`g_n`] in one pass (the hot path of [`gm2_step`]): one exponential,
+/// and for small `x` one shared series `S = sum_{k>=3} x^k/k!` (`g_2 = e^{-x} S`, `g_1 = e^{-x}(x^2/2 + S)`,
+/// `g_0 = e^{-x}(x + x^2/2 + S)`), summed until the terms no longer change it. `e_mx` is `e^{-x}`.
+/// Same values as [`g_n`] to rounding.
+#[inline]
+pub fn g_012(x: f64, e_mx: f64) -> [f64; 3] {
+    if x > 0.5 {
+        let s1 = 1.0 + x;
+        let s2 = s1 + x * (x / 2.0);
+        [1.0 - e_mx, 1.0 - e_mx * s1, 1.0 - e_mx * s2]
+    } else {
+        let h2 = x * (x / 2.0);
+        let mut term = h2 * (x / 3.0);
+        let mut sum = 0.0;
+        let mut k = 3.0;
+        // Terms shrink by x/k <= 1/6 at least; 25 terms as in g_n bound the loop.
+        for _ in 0..25 {
+            let next = sum + term;
+            if next == sum {
+                break;
+            }
+            sum = next;
+            k += 1.0;
+            term *= x / k;
+        }
+        [e_mx * (x + (h2 + sum)), e_mx * (h2 + sum), e_mx * sum]
+    }
+}
+
 /// Exact one-step update of a unit-variance first-order Gauss-Markov state.
 #[inline]
 pub fn gm1_step(z: &mut f64, a: f64, dt: f64, eta: f64) {
-    let phi = (-a * dt).exp();
-    let q = (-(-2.0 * a * dt).exp_m1()).max(0.0).sqrt();
+    // 1 - e^{-2 a dt} = (1 - e^{-a dt}) (1 + e^{-a dt}), with 1 - e^{-a dt} from expm1 (no cancellation).
+    let em1 = (-a * dt).exp_m1();
+    let phi = 1.0 + em1;
+    let q = (-em1 * (1.0 + phi)).max(0.0).sqrt();
     *z = phi * *z + q * eta;
 }
 
@@ -124,9 +157,7 @@ pub fn gm2_step(z: &mut [f64; 2], a: f64, dt: f64, eta1: f64, eta2: f64) {
     let at = a * dt;
     let x = 2.0 * at;
     let e = (-at).exp();
-    let g0 = g_n(0, x);
-    let g1 = g_n(1, x);
-    let g2 = g_n(2, x);
+    let [g0, g1, g2] = g_012(x, e * e);
     let l11 = g0.max(0.0).sqrt();
     let l21 = if l11 > 0.0 {
         g1 * FRAC_1_SQRT_2 / l11
@@ -319,6 +350,20 @@ mod tests {
                     let lead = x.powi(n as i32 + 1) / fact;
                     assert!((g / lead - 1.0).abs() < 2.0 * x, "{n} {x}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn g_012_matches_g_n() {
+        for &x in &[1e-9, 1e-6, 8e-4, 1e-3, 0.1, 0.49, 0.5, 0.51, 2.0, 10.0] {
+            let g = g_012(x, (-x).exp());
+            for (n, gn) in g.iter().enumerate() {
+                let want = g_n(n as u32, x);
+                assert!(
+                    (gn - want).abs() <= 4.0 * f64::EPSILON * want.abs(),
+                    "{n} {x}: {gn} {want}"
+                );
             }
         }
     }

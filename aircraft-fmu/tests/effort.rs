@@ -131,3 +131,30 @@ fn predicted_thrust_command_equals_the_applied_one() {
     assert!(worst < 1e-9, "worst {worst} N");
     assert!(worst_lat < 1e-9);
 }
+
+#[test]
+fn thrust_slope_with_respect_to_the_height_command_matches_finite_differences() {
+    // Level flight with a small height error: the height-rate setpoint is inside its limits, so T_cmd
+    // is affine in h_des with the slope the FMU publishes.
+    let mut inst = init_with(&[]);
+    run(&mut inst, 2.0, H, |_, i| {
+        i.set("h_des", 15.3);
+    });
+    let mut worst: f64 = 0.0;
+    let mut checked = 0;
+    for k in 0..40 {
+        assert_eq!(inst.do_step(2.0 + k as f64 * H, H), Status::Ok);
+        if k % 4 != 0 {
+            continue;
+        }
+        let slope = inst.get("dT_cmd_dh");
+        let fd_h = fd(&mut inst, "h_des", "T_cmd", 1e-3);
+        if slope != 0.0 {
+            worst = worst.max(((fd_h - slope) / slope).abs());
+            checked += 1;
+        }
+    }
+    println!("dT_cmd_dh worst relative error {worst:.2e} over {checked} points");
+    assert!(checked >= 5, "{checked}");
+    assert!(worst < 1e-7, "{worst}");
+}
