@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{c6db8710-3605-8af5-ae29-04b7915cd933}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{fedafaeb-4604-8001-9ede-44110494203d}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -22,6 +22,9 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N/rad">
       <BaseUnit kg="1" m="1" s="-2" rad="-1"/>
@@ -86,7 +89,7 @@
       <Real unit="s" min="0" max="10" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="dv_x_max" valueReference="12" description="Along-track synchronisation authority |C_X| &lt;= dv_x_max (PID output limit, anti-windup)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="50" start="5"/>
+      <Real unit="m/s" min="0" max="50" start="7"/>
     </ScalarVariable>
     <ScalarVariable name="dv_y_max" valueReference="13" description="Lateral synchronisation authority |C_Y| &lt;= dv_y_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="50" start="5"/>
@@ -220,160 +223,162 @@
     <ScalarVariable name="df_dV" valueReference="56" description="Slope of the effort with respect to V_k_des (0 while a limit is active)" causality="input" variability="continuous">
       <Real unit="N.s/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat" valueReference="57" description="Lateral effort at the held course command" causality="input" variability="continuous">
+    <ScalarVariable name="df_dh" valueReference="57" description="Slope of the effort with respect to h_des (aircraft: dT_cmd_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat" valueReference="58" description="Lateral effort at the held course command" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_lat_dchi" valueReference="58" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
+    <ScalarVariable name="df_lat_dchi" valueReference="59" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
       <Real unit="N/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_trim" valueReference="59" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
+    <ScalarVariable name="f_trim" valueReference="60" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_applied" valueReference="60" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
+    <ScalarVariable name="f_applied" valueReference="61" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_applied" valueReference="61" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat_applied" valueReference="62" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_r" valueReference="62" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
+    <ScalarVariable name="x_r" valueReference="63" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_r" valueReference="63" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
+    <ScalarVariable name="y_r" valueReference="64" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vx_r" valueReference="64" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
+    <ScalarVariable name="vx_r" valueReference="65" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vy_r" valueReference="65" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
+    <ScalarVariable name="vy_r" valueReference="66" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_r" valueReference="66" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
+    <ScalarVariable name="V_r" valueReference="67" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_r" valueReference="67" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
+    <ScalarVariable name="f_r" valueReference="68" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_r" valueReference="68" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat_r" valueReference="69" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_r" valueReference="69" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
+    <ScalarVariable name="fx_r" valueReference="70" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_r" valueReference="70" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
+    <ScalarVariable name="fy_r" valueReference="71" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="e_in_r" valueReference="71" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
+    <ScalarVariable name="e_in_r" valueReference="72" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
       <Real unit="J" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="epoch_r" valueReference="72" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
+    <ScalarVariable name="epoch_r" valueReference="73" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
       <Real unit="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_sent_r" valueReference="73" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
+    <ScalarVariable name="t_sent_r" valueReference="74" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="valid_r" valueReference="74" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
+    <ScalarVariable name="valid_r" valueReference="75" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="tdpa_on" valueReference="75" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
+    <ScalarVariable name="tdpa_on" valueReference="76" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k_des" valueReference="76" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_k_des" valueReference="77" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi_des" valueReference="77" description="Course command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi_des" valueReference="78" description="Course command" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="h_des" valueReference="78" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_des" valueReference="79" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="phase" valueReference="79" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="phase" valueReference="80" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_retry" valueReference="80" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_retry" valueReference="81" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="81" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="landed" valueReference="82" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="e_in" valueReference="82" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_in" valueReference="83" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="epoch" valueReference="83" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="epoch" valueReference="84" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="f_pred" valueReference="84" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_pred" valueReference="85" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_pred" valueReference="85" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_lat_pred" valueReference="86" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_pred" valueReference="86" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fx_pred" valueReference="87" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_pred" valueReference="87" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fy_pred" valueReference="88" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="x_rel_hat" valueReference="88" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_rel_hat" valueReference="89" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_rel_hat" valueReference="89" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_rel_hat" valueReference="90" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="age" valueReference="90" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="age" valueReference="91" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_hat" valueReference="91" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_hat" valueReference="92" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi_hat" valueReference="92" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi_hat" valueReference="93" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="W" valueReference="93" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W" valueReference="94" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="94" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="95" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
       <Real unit="(m/s)/N"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda" valueReference="95" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lambda" valueReference="96" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_in" valueReference="96" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_in" valueReference="97" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_out" valueReference="97" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_out" valueReference="98" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_out_sent" valueReference="98" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_out_sent" valueReference="99" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_pc" valueReference="99" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_pc" valueReference="100" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pc_active" valueReference="100" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="pc_active" valueReference="101" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="margin" valueReference="101" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="margin" valueReference="102" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="margin_pred" valueReference="102" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="margin_pred" valueReference="103" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="n_pc" valueReference="103" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_pc" valueReference="104" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_incomplete" valueReference="104" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_incomplete" valueReference="105" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_guard" valueReference="105" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_guard" valueReference="106" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_resets" valueReference="106" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_resets" valueReference="107" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
@@ -404,9 +409,9 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
@@ -437,6 +442,7 @@
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
+      <Unknown index="108"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

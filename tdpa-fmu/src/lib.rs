@@ -58,6 +58,8 @@ pub struct Inputs {
     pub phi: f64,
     pub f: f64,
     pub df_dv: f64,
+    /// Slope of the effort with respect to the height command (aircraft: dT_cmd_dh), N/m.
+    pub df_dh: f64,
     pub f_lat: f64,
     pub df_lat_dchi: f64,
     pub f_trim: f64,
@@ -104,6 +106,8 @@ pub struct State {
     /// Command sent at the previous step (the one the vehicle holds), m/s and rad.
     pub v_sent: f64,
     pub chi_sent: f64,
+    /// Height command sent at the previous step (the one the aircraft holds), m.
+    pub h_sent: f64,
     /// Along-track clip of the previous command (anti-windup of C_X).
     pub x_clip: i8,
     /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle).
@@ -310,7 +314,9 @@ impl Tdpa {
 
     fn effort_model(&self) -> EffortModel {
         EffortModel {
-            f: self.u.f - self.trim(),
+            // The effort at the held speed command and at the height command about to be sent: the
+            // state machine has already moved h_des in this step (exact for an effort affine in h_des).
+            f: self.u.f - self.trim() + self.u.df_dh * (self.y.h_des - self.s.h_sent),
             df_dv: self.u.df_dv,
             v_held: self.s.v_sent,
             f_lat: self.u.f_lat,
@@ -478,7 +484,7 @@ impl Model for Tdpa {
         .start(0.02)
         .range(0.0, 10.0);
         t.real_parameter("dv_x_max", "Along-track synchronisation authority |C_X| <= dv_x_max (PID output limit, anti-windup)", |m| m.p.pid_x.u_max, |m, v| m.p.pid_x.u_max = v)
-            .unit("m/s").start(5.0).range(0.0, 50.0);
+            .unit("m/s").start(7.0).range(0.0, 50.0);
         t.real_parameter(
             "dv_y_max",
             "Lateral synchronisation authority |C_Y| <= dv_y_max",
@@ -626,6 +632,14 @@ impl Model for Tdpa {
             |m, v| m.u.df_dv = v,
         )
         .unit("N.s/m")
+        .start(0.0);
+        t.real_input(
+            "df_dh",
+            "Slope of the effort with respect to h_des (aircraft: dT_cmd_dh; the landing state machine moves h_des in the same step as the speed command)",
+            |m| m.u.df_dh,
+            |m, v| m.u.df_dh = v,
+        )
+        .unit("N/m")
         .start(0.0);
         t.real_input(
             "f_lat",
@@ -939,10 +953,11 @@ impl Model for Tdpa {
             lambda: 1.0,
             ..Outputs::default()
         };
+        self.set_landing_outputs();
+        self.s.h_sent = self.y.h_des;
         let m = self.effort_model();
         self.set_effort_outputs(&m);
         self.set_account_outputs();
-        self.set_landing_outputs();
         Ok(())
     }
 
@@ -1022,7 +1037,11 @@ impl Model for Tdpa {
             (v_land, 0.0)
         };
 
-        // 6. Observer and exact PC (eqs. 12-17).
+        // 6. Landing state machine (aircraft side): h_des of this step, before the PC, so that the
+        //    effort model includes the thrust change the new height command causes.
+        self.landing_step(dt);
+
+        // 7. Observer and exact PC (eqs. 12-17).
         let model = self.effort_model();
         let settings = self.settings();
         let out = pc_step(
@@ -1039,7 +1058,7 @@ impl Model for Tdpa {
             },
         );
 
-        // 7. Outputs.
+        // 8. Outputs.
         self.y.v_hat = v_hat;
         self.y.chi_hat = chi_hat;
         self.y.v_k_des = out.v;
@@ -1065,7 +1084,7 @@ impl Model for Tdpa {
         // the E_in used for this step's command pairs with its applied effort at the next step.
         self.set_account_outputs();
         self.s.acc.e_in_r_prev = self.s.acc.e_in_r;
-        self.landing_step(dt);
+        self.s.h_sent = self.y.h_des;
         Ok(StepOutcome::Continue)
     }
 }
