@@ -594,8 +594,10 @@ impl<'a> Simulation<'a> {
         }
         let c = &self.sys.components[comp];
         Error::fmu(format!(
-            "instance '{}' ({}): {function}{detail} returned {status} {when}",
-            c.name, self.sys.models[c.model].model_name,
+            "instance '{}' ({}): {function}{detail} returned {status} {when}{}",
+            c.name,
+            self.sys.models[c.model].model_name,
+            crate::fmu_log::suffix(&c.name),
         ))
     }
 
@@ -759,6 +761,7 @@ impl<'a> Simulation<'a> {
     }
 
     fn initialize_inner(&mut self) -> Result<()> {
+        crate::fmu_log::clear();
         let start = Instant::now();
         let sys = self.sys;
         if let Some(p) = self.opts.output_file.clone() {
@@ -836,8 +839,10 @@ impl<'a> Simulation<'a> {
                 .instantiate_cs(&c.name, false, false)
                 .map_err(|e| {
                     Error::fmu(format!(
-                        "instance '{}' ({}): fmi2Instantiate failed: {e}",
-                        c.name, m.label
+                        "instance '{}' ({}): fmi2Instantiate failed: {e}{}",
+                        c.name,
+                        m.label,
+                        crate::fmu_log::suffix(&c.name)
                     ))
                 })?;
             self.fmus.push(fmu);
@@ -986,6 +991,8 @@ impl<'a> Simulation<'a> {
     }
 
     fn step_inner(&mut self) -> Result<bool> {
+        // An error of this step carries only the FMU lines logged during this step.
+        crate::fmu_log::clear();
         self.stepping = true;
         let n = self.step;
         let t = self.time_at(n);

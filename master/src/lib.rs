@@ -23,6 +23,7 @@ pub mod domain;
 pub mod engine;
 pub mod error;
 mod exchange;
+pub mod fmu_log;
 pub mod landing;
 pub mod order;
 pub mod record;

@@ -41,8 +41,8 @@ FLAGS:
     --record-all-outputs    record every output of every instance
     --decimation N          write every Nth step (plus the first and the last row); default 1
     --summary-json FILE     write the summary (or the error) as JSON
-    -v, --verbose           print the stepping order, lagged connections, start values and
-                            scenario events to stderr
+    -v, --verbose           print the stepping order, lagged connections, start values,
+                            scenario events and the FMUs' log lines to stderr
     -h, --help              this text
     --version               the version
 
@@ -217,6 +217,8 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // Capture the FMUs' log lines: they go into the error messages, and with --verbose to stderr.
+    landing_master::fmu_log::install(cli.options.verbose);
     match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -500,6 +500,66 @@ fn an_fmu_error_in_initialization_names_the_instance_and_the_time() {
 }
 
 #[test]
+fn an_fmu_refusing_a_parameter_shows_its_own_log_line_in_the_error() {
+    // The library user installs the master's capturing logger (the CLI always does).
+    assert!(landing_master::fmu_log::install(false));
+    let e = sim_err(
+        "fmu_error_init_log",
+        Options {
+            sets: vec!["c.delay=20".into()],
+            ..Options::default()
+        },
+    );
+    assert_eq!(e.kind, ErrorKind::Fmu);
+    has(
+        &e,
+        &[
+            "instance 'c' (Channel)",
+            "InitializationMode returned Error",
+            ": the FMU logged: \"fmi2ExitInitializationMode: parameter delay = 20 s exceeds max_delay = 10 s",
+        ],
+    );
+    // Only the failing instance's lines, once: a and b logged nothing wrong.
+    assert_eq!(
+        e.message.matches("the FMU logged").count(),
+        1,
+        "{}",
+        e.message
+    );
+    assert!(landing_master::fmu_log::take("c").is_empty());
+}
+
+#[test]
+fn the_cli_shows_the_fmu_log_line_in_the_error_and_echoes_it_with_verbose() {
+    let d = folder_system("cli_fmu_log", &data("series.ssd"), &[]);
+    let run = |verbose: bool| {
+        let mut args = vec![d.to_str().unwrap(), "--set", "c.delay=20"];
+        if verbose {
+            args.push("--verbose");
+        }
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_landing-master"))
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(1));
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    let line = "fmi2ExitInitializationMode: parameter delay = 20 s exceeds max_delay = 10 s";
+    let quiet = run(false);
+    assert!(
+        quiet.contains("landing-master: error: instance 'c' (Channel): fmi2ExitInitializationMode returned Error")
+            && quiet.contains(&format!("the FMU logged: \"{line}")),
+        "{quiet}"
+    );
+    assert!(!quiet.contains("FMU log [c]"), "{quiet}");
+    let verbose = run(true);
+    assert!(
+        verbose.contains(&format!("landing-master: FMU log [c] ERROR: {line}")),
+        "{verbose}"
+    );
+}
+
+#[test]
 fn an_fmu_error_during_the_run_names_the_instance_the_function_and_the_time_and_keeps_the_rows() {
     // a -> b with factor 1e308: when a's output becomes 10 (override at 0.5 s), b's input is
     // infinite and the Channel refuses it.
