@@ -30,6 +30,8 @@ pub mod names {
     ];
     /// tdpa_a: number of go-arounds (Integer).
     pub const N_RETRY: &str = "n_retry";
+    /// tdpa_a / tdpa_g: the PO/PC switch; margins are judged only while it is on.
+    pub const TDPA_ON: &str = "tdpa_on";
     /// tdpa_a / tdpa_g: the passivity controller acts in this step (Boolean).
     pub const PC_ACTIVE: &str = "pc_active";
     /// tdpa_a / tdpa_g: passivity margin from applied quantities, J (preferred source).
@@ -54,6 +56,7 @@ enum Role {
     EIn(usize),
     EOut(usize),
     W(usize),
+    TdpaOn(usize),
 }
 
 /// Where the margin of one side comes from.
@@ -75,6 +78,8 @@ pub struct LandingObserver {
     has_pc: [bool; 2],
     margin_source: [MarginSource; 2],
     min_margin: [Option<(f64, f64)>; 2],
+    /// The PO/PC was on at the previous observation (true if the FMU has no `tdpa_on`).
+    was_on: [bool; 2],
 }
 
 const SIDES: [&str; 2] = [names::TDPA_A, names::TDPA_G];
@@ -110,6 +115,7 @@ impl LandingObserver {
         let mut margin_source = [MarginSource::None; 2];
         for (s, &comp) in sides.iter().enumerate() {
             has_pc[s] = add(Role::PcActive(s), find(comp, names::PC_ACTIVE));
+            add(Role::TdpaOn(s), find(comp, names::TDPA_ON));
             margin_source[s] = if add(Role::Margin(s), find(comp, names::MARGIN)) {
                 MarginSource::Direct
             } else if let (Some(a), Some(b)) =
@@ -126,13 +132,14 @@ impl LandingObserver {
         }
         let n = watch.len();
         Some(LandingObserver {
-            watch,
             last: vec![f64::NAN; n],
             steps: 0,
             pc_steps: [0; 2],
             has_pc,
             margin_source,
             min_margin: [None; 2],
+            was_on: [0, 1].map(|s| !watch.iter().any(|(r, _)| *r == Role::TdpaOn(s))),
+            watch,
         })
     }
 
@@ -160,8 +167,10 @@ impl DomainObserver for LandingObserver {
         let mut ein = [None; 2];
         let mut eout = [None; 2];
         let mut margin = [None; 2];
+        let mut on = [true; 2];
         for ((role, _), &v) in self.watch.iter().zip(values) {
             match *role {
+                Role::TdpaOn(s) => on[s] = v != 0.0,
                 Role::PcActive(s) if v != 0.0 => self.pc_steps[s] += 1,
                 Role::Margin(s) | Role::W(s) => margin[s] = Some(v),
                 Role::EIn(s) => ein[s] = Some(v),
@@ -170,6 +179,13 @@ impl DomainObserver for LandingObserver {
             }
         }
         for s in 0..2 {
+            // The margin means something only in an epoch in which the PC acts: while it is off the
+            // observer's accounts run free, and the row of the switch-on instant still holds them.
+            let judged = on[s] && self.was_on[s];
+            self.was_on[s] = on[s];
+            if !judged {
+                continue;
+            }
             let m = match (margin[s], ein[s], eout[s]) {
                 (Some(m), _, _) => Some(m),
                 (None, Some(a), Some(b)) => Some(a - b),
@@ -290,6 +306,7 @@ mod tests {
             has_pc,
             margin_source,
             min_margin: [None; 2],
+            was_on: [true; 2],
         }
     }
 
@@ -349,5 +366,20 @@ mod tests {
         assert_eq!(r.get("touchdown_time"), Some(&ReportValue::Real(0.2)));
         assert_eq!(r.get("dx_td"), Some(&ReportValue::Real(1.5)));
         assert_eq!(r.get("landing_time"), None);
+    }
+
+    #[test]
+    fn margins_count_only_while_the_pc_is_on_and_not_at_the_switch_on_row() {
+        let roles = [Role::TdpaOn(0), Role::Margin(0)];
+        let mut o = observer(&roles, [MarginSource::Direct, MarginSource::None]);
+        o.was_on = [false, true];
+        // t, tdpa_on_a, margin_a: off with a free-running deficit, the switch-on row, then on.
+        o.observe(0.1, &[0.0, -500.0]);
+        o.observe(0.2, &[1.0, -700.0]);
+        o.observe(0.3, &[1.0, -1e-12]);
+        o.observe(0.4, &[1.0, 0.5]);
+        let r = o.report();
+        assert_eq!(r.get("min_margin_a"), Some(&ReportValue::Real(-1e-12)));
+        assert_eq!(r.get("min_margin_time_a"), Some(&ReportValue::Real(0.3)));
     }
 }
