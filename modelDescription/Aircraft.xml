@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{457ed0da-c7b5-8fe9-b913-423b5d97d44e}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{54ddf58f-64fe-8dc1-8dae-cdb64fafbbd2}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -305,139 +305,142 @@
     <ScalarVariable name="turb_seed" valueReference="79" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t0" valueReference="80" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turb_h_ref" valueReference="80" description="Height at which the Dryden scales and intensities are evaluated; 0: the aircraft&apos;s current height (MIL-F-8785C low altitude, L_w = h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gust_t0" valueReference="81" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_amp" valueReference="81" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_amp" valueReference="82" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_dir" valueReference="82" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_dir" valueReference="83" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_up" valueReference="83" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_up" valueReference="84" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_hold" valueReference="84" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_hold" valueReference="85" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_down" valueReference="85" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_down" valueReference="86" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="86" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="87" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MIN" valueReference="87" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MIN" valueReference="88" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MAX" valueReference="88" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MAX" valueReference="89" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_ALT_TC" valueReference="89" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_ALT_TC" valueReference="90" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_TAS_TC" valueReference="90" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_TAS_TC" valueReference="91" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_HRATE_FF" valueReference="91" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_HRATE_FF" valueReference="92" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_STE_R_TC" valueReference="92" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_STE_R_TC" valueReference="93" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="93" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="94" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_THR_DAMP" valueReference="94" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_THR_DAMP" valueReference="95" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="95" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="96" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="96" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="97" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="97" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="98" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="98" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="99" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="99" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="100" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_VERT_ACC" valueReference="100" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_VERT_ACC" valueReference="101" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="101" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="102" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="102" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="103" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MIN" valueReference="103" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MIN" valueReference="104" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MAX" valueReference="104" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MAX" valueReference="105" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="105" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="106" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="17"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="106" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="107" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="26"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="107" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="108" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="108" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="109" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_theta" valueReference="109" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_theta" valueReference="110" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-3"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_theta" valueReference="110" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_theta" valueReference="111" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="-0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_e_max" valueReference="111" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_e_max" valueReference="112" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_hold" valueReference="112" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_hold" valueReference="113" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_chi" valueReference="113" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_chi" valueReference="114" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_chi" valueReference="114" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_chi" valueReference="115" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_max" valueReference="115" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="phi_max" valueReference="116" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_phi" valueReference="116" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_phi" valueReference="117" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_phi" valueReference="117" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_phi" valueReference="118" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_phi" valueReference="118" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_phi" valueReference="119" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_a_max" valueReference="119" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_a_max" valueReference="120" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_bank_prot" valueReference="120" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_bank_prot" valueReference="121" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_rate_max" valueReference="121" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="roll_rate_max" valueReference="122" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_yaw_damper" valueReference="122" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_yaw_damper" valueReference="123" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_yaw_washout" valueReference="123" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_yaw_washout" valueReference="124" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_max" valueReference="124" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_max" valueReference="125" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>

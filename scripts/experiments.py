@@ -1,4 +1,4 @@
-"""The paper's experiments (Figs. 9, 10, 11) on the landing system, run by our master.
+"""The paper's experiments (Figs. 9, 10, 11, and a touchdown study over turbulence seeds) on the landing system, run by our master.
 
 Usage: .venv/bin/python scripts/experiments.py [--tecs]
 
@@ -79,6 +79,15 @@ def fig9_args(delay, tdpa_on):
     if not tdpa_on:
         args += ["--set", "tdpa_a.tdpa_on=false", "--set", "tdpa_g.tdpa_on=false"]
     return args
+
+
+SEEDS = [1, 2, 3, 4, 5]  # turbulence seeds of the touchdown study (reference 7.3: 5 seeds per cell)
+
+
+def td_args(delay, tdpa_on, seed):
+    """The Fig. 9 run with turbulence seed `seed`, or in still air when `seed` is None."""
+    extra = ["--set", "aircraft.turbulence=0"] if seed is None else ["--set", f"aircraft.turb_seed={seed}"]
+    return fig9_args(delay, tdpa_on) + extra
 
 
 def fig11_args(extra):
@@ -206,6 +215,32 @@ def write_table(runs, total_wall):
             w = (t >= a) & (t <= b)
             cells += [f"{np.max(np.abs(xr[w])):.2f}", f"{np.max(np.abs(yr[w])):.2f}"]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        "## Touchdown: still air and five turbulence seeds (`fig9.ssv` with `aircraft.turbulence=0` or "
+        "`aircraft.turb_seed=1..5`)",
+        "",
+        "Still air: the Fig. 9 start without turbulence. Turbulent: TDPA on, light Dryden turbulence, "
+        f"seeds {SEEDS[0]}-{SEEDS[-1]}; landed counts touchdowns within every landing limit (sink "
+        "<= 0.5 m/s, |dx| <= 1.5 m, |dy| <= 2 m); sink is the relative sink speed at the first touchdown.",
+        "",
+        "| delay (s) | still air, TDPA off | still air, TDPA on: landing time (s), sink (m/s) "
+        "| turbulent, TDPA on: landed | sink mean (m/s) | sink max (m/s) | max retries |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for delay in DELAYS:
+        off = runs[("td", delay, False, None)][1]["domain"]["landing"]
+        on = runs[("td", delay, True, None)][1]["domain"]["landing"]
+        turb = [runs[("td", delay, True, seed)][1]["domain"]["landing"] for seed in SEEDS]
+        sinks = [L["dvz_td"] for L in turb if "dvz_td" in L]
+        off_cell = (f"landed {off['landing_time']:.1f} s" if off["landed"] else
+                    ("touchdown outside the limits" if "dvz_td" in off else "no touchdown")) + f", {off['retries']} retries"
+        on_cell = (f"{on['landing_time']:.1f}, {on['dvz_td']:.2f}" if on["landed"] else
+                   f"not landed ({on['retries']} retries)")
+        lines.append(
+            f"| {delay:.1f} | {off_cell} | {on_cell} | {sum(L['landed'] for L in turb)}/{len(turb)} "
+            f"| {fmt(np.mean(sinks) if sinks else None, '.2f')} | {fmt(max(sinks) if sinks else None, '.2f')} "
+            f"| {max(L['retries'] for L in turb)} |")
     lines += ["", f"{len(runs)} runs, {total_wall:.1f} s wall time in all (2 processes).", ""]
     (DOCS / "results.md").write_text("\n".join(lines))
 
@@ -235,6 +270,10 @@ def main():
     jobs = {("fig9", d, on): (f"fig9_{d:.1f}_{'on' if on else 'off'}", fig9_args(d, on))
             for d in DELAYS for on in [False, True]}
     jobs.update({(name,): (name, fig11_args(extra)) for name, (_, extra) in FIG11_CASES.items()})
+    for d in DELAYS:
+        for on, seed in [(False, None), (True, None)] + [(True, s) for s in SEEDS]:
+            tag = "still" if seed is None else f"seed{seed}"
+            jobs[("td", d, on, seed)] = (f"td_{d:.1f}_{'on' if on else 'off'}_{tag}", td_args(d, on, seed))
     t0 = time.perf_counter()
     with ThreadPoolExecutor(max_workers=opts.jobs) as pool:  # each thread waits on one master process
         futures = {key: pool.submit(run_master, *job) for key, job in jobs.items()}

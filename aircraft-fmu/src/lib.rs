@@ -92,6 +92,8 @@ pub struct Params {
     pub wind_h: f64,
     pub turbulence: i32,
     pub turb_seed: i32,
+    /// Height at which the Dryden scales are evaluated, m; 0: the current height.
+    pub turb_h_ref: f64,
     pub gust: Gust,
     // controllers
     pub tecs: TecsParams,
@@ -841,6 +843,15 @@ impl Model for Aircraft {
         )
         .start_int(1);
         t.real_parameter(
+            "turb_h_ref",
+            "Height at which the Dryden scales and intensities are evaluated; 0: the aircraft's current height (MIL-F-8785C low altitude, L_w = h)",
+            |m| m.p.turb_h_ref,
+            |m, v| m.p.turb_h_ref = v,
+        )
+        .unit("m")
+        .start(0.0)
+        .range(0.0, 10000.0);
+        t.real_parameter(
             "gust_t0",
             "Start time of the 1-cosine gust",
             |m| m.p.gust.t0,
@@ -1149,6 +1160,12 @@ impl Model for Aircraft {
                 p.h0, p.h_crash
             )));
         }
+        if !(p.turb_h_ref.is_finite() && p.turb_h_ref >= 0.0) {
+            return Err(ModelError::new(format!(
+                "parameter turb_h_ref = {} m must be finite and >= 0 (0: the current height)",
+                p.turb_h_ref
+            )));
+        }
         if !(0..=3).contains(&p.turbulence) {
             return Err(ModelError::new(format!(
                 "parameter turbulence = {} must be 0 (none), 1 (light), 2 (moderate) or 3 (severe)",
@@ -1208,7 +1225,7 @@ impl Model for Aircraft {
         self.x = x;
         self.t = start_time;
         self.wind_steady = wind_steady;
-        self.dryden = Dryden::new(p.turb_seed as i64 as u64, p.turbulence, p.h0);
+        self.dryden = Dryden::new(p.turb_seed as i64 as u64, p.turbulence, p.h0, p.turb_h_ref);
         // Trim is solved in the mean wind; the turbulence sample at t0 is not part of it.
         let turb0 = self.dryden.gust;
         self.dryden.gust = [0.0; 3];

@@ -31,6 +31,11 @@
 //! `sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4`, `W20` = 15 / 30 / 45 kt for light / moderate
 //! / severe. Above 1000 ft the 1000 ft values are used (the medium-altitude blend is not modelled).
 //! The filters use the current airspeed, floored at 5 m/s (frozen-turbulence assumption).
+//!
+//! The scales follow the aircraft's height by default, so near the ground `L_w` shrinks to 10 ft and the
+//! vertical gusts become fast (a = V/L_w of about 7 rad/s at 20 m/s), faster than any height loop can
+//! reject. The parameter `turb_h_ref > 0` freezes the scales at one height instead, as the book's
+//! Table 4.1 rows do (the reproduction's common setup: the 50 m row).
 
 use crate::kinematics::V3;
 use fmi2_export::rng::Rng;
@@ -188,14 +193,18 @@ pub struct Dryden {
     pub gust: V3,
     /// Scales used in the last update.
     pub scales: DrydenScales,
+    /// Height at which the scales are evaluated, m; 0: the aircraft's current height.
+    pub h_ref: f64,
 }
 
 impl Dryden {
     /// A generator with its filter states drawn from the stationary distribution (so statistics hold
-    /// from t = 0), evaluated at height `h`.
-    pub fn new(seed: u64, intensity: i32, h: f64) -> Self {
+    /// from t = 0), evaluated at height `h` (or at `h_ref` when it is > 0: scales frozen at one
+    /// altitude, as in the book's Table 4.1 rows).
+    pub fn new(seed: u64, intensity: i32, h: f64, h_ref: f64) -> Self {
         let mut d = Dryden {
             intensity,
+            h_ref,
             rng: Rng::new(seed),
             ..Default::default()
         };
@@ -206,10 +215,15 @@ impl Dryden {
                 z[0] = n1;
                 z[1] = FRAC_1_SQRT_2 * n1 + FRAC_1_SQRT_2 * n2;
             }
-            d.scales = low_altitude_scales(h, intensity);
+            d.scales = low_altitude_scales(d.scale_height(h), intensity);
             d.gust = d.output();
         }
         d
+    }
+
+    /// The height the scales are evaluated at: `h_ref` when set, else the current height `h`.
+    fn scale_height(&self, h: f64) -> f64 {
+        if self.h_ref > 0.0 { self.h_ref } else { h }
     }
 
     fn output(&self) -> V3 {
@@ -226,7 +240,7 @@ impl Dryden {
         if self.intensity <= 0 {
             return [0.0; 3];
         }
-        self.scales = low_altitude_scales(h, self.intensity);
+        self.scales = low_altitude_scales(self.scale_height(h), self.intensity);
         self.advance(dt, va);
         self.gust
     }
@@ -301,6 +315,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn scales_follow_the_height_unless_a_reference_height_is_set() {
+        let mut follow = Dryden::new(3, 1, 50.0, 0.0);
+        let mut frozen = Dryden::new(3, 1, 50.0, 50.0);
+        assert_eq!(follow.scales, low_altitude_scales(50.0, 1));
+        assert_eq!(frozen.scales, low_altitude_scales(50.0, 1));
+        follow.step(0.01, 20.0, 2.0);
+        frozen.step(0.01, 20.0, 2.0);
+        // 2 m is below the 10 ft floor: L_w = 3.048 m when following, 50 m when frozen.
+        assert!(
+            (follow.scales.l_w - 3.048).abs() < 1e-12,
+            "{}",
+            follow.scales.l_w
+        );
+        assert_eq!(frozen.scales, low_altitude_scales(50.0, 1));
+    }
+
+    #[test]
     fn low_altitude_scales_match_reference_check_values() {
         // Reference 4.1: at 50 m, L_u = 202 m, L_w = 50 m, light: sigma_w = 0.77, sigma_u = 1.23 m/s.
         let s = low_altitude_scales(50.0, 1);
@@ -372,7 +403,7 @@ mod tests {
     /// and the normalised autocorrelation at lag L/V against the continuous model, at a fine and at a
     /// coarse step (the discretisation is exact at any step).
     fn statistics(dt: f64, n: usize, seed: u64) -> ([f64; 3], [f64; 3]) {
-        let mut d = Dryden::new(seed, 2, 30.0);
+        let mut d = Dryden::new(seed, 2, 30.0, 0.0);
         let s = d.scales;
         let va = 20.0;
         let lags = [
@@ -443,9 +474,9 @@ mod tests {
 
     #[test]
     fn same_seed_same_sequence() {
-        let mut a = Dryden::new(5, 3, 20.0);
-        let mut b = Dryden::new(5, 3, 20.0);
-        let mut c = Dryden::new(6, 3, 20.0);
+        let mut a = Dryden::new(5, 3, 20.0, 0.0);
+        let mut b = Dryden::new(5, 3, 20.0, 0.0);
+        let mut c = Dryden::new(6, 3, 20.0, 0.0);
         let mut differs = false;
         for _ in 0..1000 {
             let (ga, gb, gc) = (

@@ -64,6 +64,9 @@ fn nan_gains_are_refused_when_set_naming_the_parameter() {
         assert!(has_log(&inst, name));
     }
     assert_eq!(inst.set("kp_chi", f64::INFINITY), Status::Error);
+    // Below the declared range (a negative reference height) is refused at set, too.
+    assert_eq!(inst.set("turb_h_ref", -1.0), Status::Error);
+    assert!(has_log(&inst, "turb_h_ref"), "{:?}", inst.logs());
     // The refused values left the start values in place: initialization works.
     assert_eq!(inst.init(0.0, None), Status::Ok, "{:?}", inst.logs());
 }
