@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{54ddf58f-64fe-8dc1-8dae-cdb64fafbbd2}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{f3d9ace8-8199-8b79-b348-378784b2761e}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -215,16 +215,16 @@
     <ScalarVariable name="w_g" valueReference="49" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u" valueReference="50" description="Dryden sigma_u = sigma_v at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_u" valueReference="50" description="Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w" valueReference="51" description="Dryden sigma_w at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_w" valueReference="51" description="Dryden sigma_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="L_u" valueReference="52" description="Dryden scale L_u = L_v at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_u" valueReference="52" description="Dryden scale L_u = L_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="L_w" valueReference="53" description="Dryden scale L_w at the present height" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_w" valueReference="53" description="Dryden scale L_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="wind_total_x" valueReference="54" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">

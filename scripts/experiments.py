@@ -1,9 +1,9 @@
 """The paper's experiments (Figs. 9, 10, 11, and a touchdown study over turbulence seeds) on the landing system, run by our master.
 
-Usage: .venv/bin/python scripts/experiments.py [--tecs]
+Usage: .venv/bin/python scripts/experiments.py [--tecs] [--jobs N]
 
 Runs every experiment with `landing-master` (path from $LANDING_MASTER, else
-target/release/landing-master; build it and `scripts/package` first), two processes at a time,
+target/release/landing-master; build it and `scripts/package` first), two processes at a time (--jobs),
 and writes docs/figures/fig9.png, fig10.png, fig11.png and the table docs/results.md. Raw CSV and
 summary JSON files go to out/experiments/. With --tecs it also regenerates
 aircraft-fmu/tecs_decoupling.png (runs the aircraft-fmu test that writes its CSV).
@@ -90,6 +90,11 @@ def td_args(delay, tdpa_on, seed):
     return fig9_args(delay, tdpa_on) + extra
 
 
+def td_key(delay, seed):
+    """Key of the TDPA-on touchdown run with turbulence seed `seed`: seed 1 is the Fig. 9 run itself."""
+    return ("fig9", delay, True) if seed == 1 else ("td", delay, True, seed)
+
+
 def fig11_args(extra):
     return ["--ssv", LANDING / "fig11.ssv", "--stop-time", 90, *extra]
 
@@ -172,7 +177,7 @@ def fmt(v, spec=".3g"):
     return "–" if v is None else format(v, spec)
 
 
-def write_table(runs, total_wall):
+def write_table(runs, total_wall, jobs):
     lines = [
         "# Results of the experiments",
         "",
@@ -222,7 +227,8 @@ def write_table(runs, total_wall):
         "",
         "Still air: the Fig. 9 start without turbulence. Turbulent: TDPA on, light Dryden turbulence, "
         f"seeds {SEEDS[0]}-{SEEDS[-1]}; landed counts touchdowns within every landing limit (sink "
-        "<= 0.5 m/s, |dx| <= 1.5 m, |dy| <= 2 m); sink is the relative sink speed at the first touchdown.",
+        "<= 0.5 m/s, horizontal relative speed <= 1 m/s, |dx| <= 1.5 m, |dy| <= 2 m); seed 1 is the Fig. 9 "
+        "run (`fig9.ssv` sets `turb_seed = 1`); sink is the relative sink speed at the first touchdown.",
         "",
         "| delay (s) | still air, TDPA off | still air, TDPA on: landing time (s), sink (m/s) "
         "| turbulent, TDPA on: landed | sink mean (m/s) | sink max (m/s) | max retries |",
@@ -231,9 +237,9 @@ def write_table(runs, total_wall):
     for delay in DELAYS:
         off = runs[("td", delay, False, None)][1]["domain"]["landing"]
         on = runs[("td", delay, True, None)][1]["domain"]["landing"]
-        turb = [runs[("td", delay, True, seed)][1]["domain"]["landing"] for seed in SEEDS]
+        turb = [runs[td_key(delay, seed)][1]["domain"]["landing"] for seed in SEEDS]
         sinks = [L["dvz_td"] for L in turb if "dvz_td" in L]
-        off_cell = (f"landed {off['landing_time']:.1f} s" if off["landed"] else
+        off_cell = (f"landed {off['landing_time']:.1f} s" if off["landed"] else "crashed" if off["crashed"] else
                     ("touchdown outside the limits" if "dvz_td" in off else "no touchdown")) + f", {off['retries']} retries"
         on_cell = (f"{on['landing_time']:.1f}, {on['dvz_td']:.2f}" if on["landed"] else
                    f"not landed ({on['retries']} retries)")
@@ -241,7 +247,7 @@ def write_table(runs, total_wall):
             f"| {delay:.1f} | {off_cell} | {on_cell} | {sum(L['landed'] for L in turb)}/{len(turb)} "
             f"| {fmt(np.mean(sinks) if sinks else None, '.2f')} | {fmt(max(sinks) if sinks else None, '.2f')} "
             f"| {max(L['retries'] for L in turb)} |")
-    lines += ["", f"{len(runs)} runs, {total_wall:.1f} s wall time in all (2 processes).", ""]
+    lines += ["", f"{len(runs)} runs, {total_wall:.1f} s wall time in all ({jobs} processes).", ""]
     (DOCS / "results.md").write_text("\n".join(lines))
 
 
@@ -271,7 +277,7 @@ def main():
             for d in DELAYS for on in [False, True]}
     jobs.update({(name,): (name, fig11_args(extra)) for name, (_, extra) in FIG11_CASES.items()})
     for d in DELAYS:
-        for on, seed in [(False, None), (True, None)] + [(True, s) for s in SEEDS]:
+        for on, seed in [(False, None), (True, None)] + [(True, s) for s in SEEDS if s != 1]:
             tag = "still" if seed is None else f"seed{seed}"
             jobs[("td", d, on, seed)] = (f"td_{d:.1f}_{'on' if on else 'off'}_{tag}", td_args(d, on, seed))
     t0 = time.perf_counter()
@@ -287,7 +293,7 @@ def main():
     plot_fig9(runs)
     plot_fig10(runs)
     plot_fig11(runs)
-    write_table(runs, total)
+    write_table(runs, total, opts.jobs)
     print(f"wrote {FIGURES}/fig9.png fig10.png fig11.png and {DOCS}/results.md ({len(runs)} runs, {total:.1f} s)")
     if opts.tecs:
         tecs_plot()

@@ -663,21 +663,27 @@ impl Model for Aircraft {
             .unit("m/s");
         t.real_output(
             "sigma_u",
-            "Dryden sigma_u = sigma_v at the present height",
+            "Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is > 0)",
             |m| m.dryden.scales.sigma_u,
         )
         .unit("m/s");
-        t.real_output("sigma_w", "Dryden sigma_w at the present height", |m| {
-            m.dryden.scales.sigma_w
-        })
+        t.real_output(
+            "sigma_w",
+            "Dryden sigma_w at the present height (at turb_h_ref when that is > 0)",
+            |m| m.dryden.scales.sigma_w,
+        )
         .unit("m/s");
-        t.real_output("L_u", "Dryden scale L_u = L_v at the present height", |m| {
-            m.dryden.scales.l_u
-        })
+        t.real_output(
+            "L_u",
+            "Dryden scale L_u = L_v at the present height (at turb_h_ref when that is > 0)",
+            |m| m.dryden.scales.l_u,
+        )
         .unit("m");
-        t.real_output("L_w", "Dryden scale L_w at the present height", |m| {
-            m.dryden.scales.l_w
-        })
+        t.real_output(
+            "L_w",
+            "Dryden scale L_w at the present height (at turb_h_ref when that is > 0)",
+            |m| m.dryden.scales.l_w,
+        )
         .unit("m");
         t.real_output(
             "wind_total_x",

@@ -32,9 +32,9 @@
 //! / severe. Above 1000 ft the 1000 ft values are used (the medium-altitude blend is not modelled).
 //! The filters use the current airspeed, floored at 5 m/s (frozen-turbulence assumption).
 //!
-//! The scales follow the aircraft's height by default, so near the ground `L_w` shrinks to 10 ft and the
-//! vertical gusts become fast (a = V/L_w of about 7 rad/s at 20 m/s), faster than any height loop can
-//! reject. The parameter `turb_h_ref > 0` freezes the scales at one height instead, as the book's
+//! The scales follow the aircraft's height by default, so near the ground `L_w = h` shrinks towards its
+//! 10 ft floor and the vertical gusts become fast (a = V/L_w of 4-6.6 rad/s at 3-5 m and 20 m/s), faster
+//! than the TECS height loop can reject. The parameter `turb_h_ref > 0` freezes the scales at one height instead, as the book's
 //! Table 4.1 rows do (the reproduction's common setup: the 50 m row).
 
 use crate::kinematics::V3;

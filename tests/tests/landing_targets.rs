@@ -1,4 +1,5 @@
-//! The paper's landing results as tests (issue 6 item 5; reference 7.3, R1-R4, R6-R8, R10).
+//! The paper's landing results as tests (issue 6 item 5; reference 7.3, R1-R8, R10; R9, zero delay
+//! from a synchronised start, is `tdpa-fmu/tests/fmu.rs`).
 //!
 //! Every run goes through the master library in-process on the packaged system `fmus/landing`
 //! (run `scripts/package` first; `scripts/test` does it), in the order that makes the TDPA's effort
@@ -194,8 +195,6 @@ fn v_cmd_rms(r: &Run) -> f64 {
     (sel.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt()
 }
 
-/// R1-R3: without the PO/PC it lands without retry at 0.1-0.3 s, retries from 0.4 s and lands
-/// later, and does not land at 0.9 s.
 /// R1 and R3: without the PO/PC it lands without retry at 0.1-0.3 s (at 0.1 s in 30-60 s), and at
 /// 0.9 s it does not land, with the velocity commands oscillating.
 #[test]
@@ -264,8 +263,8 @@ fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
 }
 
 /// R4 in full: every touchdown within the landing limits, in light turbulence (`fig9.ssv`). Not
-/// met: near the surface the Dryden vertical gusts (sigma_w 0.77 m/s, L_w = 10 ft) move the
-/// aircraft's climb rate by about +-0.5 m/s, faster than TECS can reject, and the first contact
+/// met: near the surface the Dryden vertical gusts (sigma_w 0.77 m/s, L_w = h, 3-5 m) move the
+/// aircraft's climb rate (std 0.42 m/s at 3-5 m), faster than TECS can reject, and the first contact
 /// happens on a downward swing (README, "Reproduction").
 #[test]
 #[ignore = "R4 is not fully met in light turbulence (see README, Reproduction): the touchdown sink rate exceeds 0.5 m/s at 0.6 and 0.8 s"]
@@ -278,8 +277,9 @@ fn tdpa_on_sweep_lands_within_the_limits_at_every_delay() {
 }
 
 /// R4 in the reproduction's turbulence-off cell (reference 7.3: one seed with turbulence off):
-/// with the PO/PC the aircraft lands within every landing limit at every delay 0.1-0.9 s, without
-/// retry, with a touchdown sink of about 0.15 m/s (limit 0.5 m/s), and the applied margin stays >= 0.
+/// with the PO/PC the aircraft lands within every landing limit at every delay 0.1-0.9 s with at
+/// most one retry (measured: none), a touchdown sink of 0.14-0.15 m/s (asserted <= 0.25 m/s, half the
+/// 0.5 m/s limit: far from the limit in still air), and the applied margin stays >= 0.
 #[test]
 fn tdpa_on_lands_within_the_limits_at_every_delay_in_still_air() {
     let runs = sweep_with(true, &["aircraft.turbulence=0"]);
@@ -310,20 +310,33 @@ fn at_short_delay_the_pc_acts_while_the_gap_closes() {
     assert!(on.t_land > off.t_land, "{tab}");
 }
 
-/// R10: 0.5 s delay with 0.1 s uniform jitter and 10 % / 30 % loss: still reaches the platform
-/// without a crash, at most two retries, passive.
+/// R10: 0.5 s delay with 0.1 s uniform jitter and 10 % / 30 % loss: in light turbulence it still
+/// reaches the platform without a crash, at most two retries, passive (the touchdown sink is the
+/// turbulence's, as in R4); in still air it lands within every limit.
 #[test]
 fn jitter_and_loss_still_reach_the_platform_with_tdpa() {
+    let cases: Vec<(f64, bool)> = [0.1, 0.3]
+        .iter()
+        .flat_map(|&p| [(p, true), (p, false)])
+        .collect();
     let runs: Vec<Run> = std::thread::scope(|sc| {
-        let hs: Vec<_> = [0.1, 0.3]
+        let hs: Vec<_> = cases
             .iter()
-            .map(|&p| {
+            .map(|&(p, turbulent)| {
                 sc.spawn(move || {
                     let mut sets = delay_sets(0.5, true);
                     sets.push(format!("link_ag.loss={p}"));
                     sets.push(format!("link_ga.loss={p}"));
+                    if !turbulent {
+                        sets.push("aircraft.turbulence=0".into());
+                    }
+                    let air = if turbulent {
+                        "light turbulence"
+                    } else {
+                        "still air"
+                    };
                     run(
-                        &format!("loss {p}"),
+                        &format!("loss {p}, {air}"),
                         &["fig9.ssv", "robust.ssv"],
                         &sets,
                         None,
@@ -336,12 +349,13 @@ fn jitter_and_loss_still_reach_the_platform_with_tdpa() {
     });
     let tab = table(&runs);
     eprintln!("{tab}");
-    for r in &runs {
+    for (r, &(_, turbulent)) in runs.iter().zip(&cases) {
         assert!(
             r.touchdown && !r.crashed && r.retries <= 2,
             "R10 {}\n{tab}",
             r.label
         );
+        assert!(turbulent || r.landed, "R10 {}\n{tab}", r.label);
         assert!(
             r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
             "R10/R8 {}\n{tab}",
