@@ -3,13 +3,14 @@
 //! effort models F0 + m (V_cmd - V)/tau (F0 = 12 N / 490 N, m = 11 / 1650 kg), aircraft 200 m behind
 //! and 10 m to the side. Reproduces the reference's 5.8 table qualitatively and states the numbers.
 //!
-//! The workspace `tests/` crate repeats this with the packaged FMUs and the real channel FMU; the loop
-//! logic is in `common/reduced.rs` for that purpose.
+//! The same loop runs through two instances of the channel FMU (`common/channel_link.rs`): with a
+//! constant delay it gives bitwise the run of the in-test delay line, and with the channel's own
+//! jitter and loss the PO/PC still turns the diverging synchronisation into a converging one.
 
 mod common;
 
 use common::reduced::{Config, Summary, Trace};
-use common::run_reduced;
+use common::{run_reduced, run_reduced_channels};
 
 /// Passivity judged on applied quantities, with the allowance eps (1e-6 J, the PC's trigger: a deficit
 /// smaller than eps is left alone) plus rounding, 1e-9 of the energy scale.
@@ -42,6 +43,15 @@ fn assert_passive(name: &str, s: &Summary) {
 }
 
 fn approach(delay: f64, mode: &str) -> (Summary, Trace) {
+    let (s, tr) = run_reduced(&approach_config(delay, mode));
+    if mode != "OFF" {
+        assert_passive(&format!("{mode} at {delay} s"), &s);
+    }
+    (s, tr)
+}
+
+/// The 200 m approach configuration of one column of the table.
+fn approach_config(delay: f64, mode: &str) -> Config {
     let mut c = Config {
         delay_ag: delay,
         delay_ga: delay,
@@ -67,11 +77,7 @@ fn approach(delay: f64, mode: &str) -> (Summary, Trace) {
         }
         _ => unreachable!(),
     }
-    let (s, tr) = run_reduced(&c);
-    if mode != "OFF" {
-        assert_passive(&format!("{mode} at {delay} s"), &s);
-    }
-    (s, tr)
+    c
 }
 
 /// Largest |x_rel| or |y_rel| in [a, b).
@@ -261,5 +267,53 @@ fn landing_state_machine_in_the_reduced_loop() {
             s.touchdown.0.abs() < 1.5 && s.touchdown.1.abs() < 2.0,
             "{s:?}"
         );
+    }
+}
+
+#[test]
+fn through_two_channel_fmus_a_constant_delay_gives_the_delay_lines_run_bitwise() {
+    for (delay, mode) in [(0.9, "OFF"), (0.9, "VECTOR"), (2.0, "TOTAL")] {
+        let c = Config {
+            t_end: 60.0,
+            ..approach_config(delay, mode)
+        };
+        let (s_line, line) = run_reduced(&c);
+        let (s_chan, chan) = run_reduced_channels(&c);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for (name, a, b) in [
+            ("x_rel", &line.x_rel, &chan.x_rel),
+            ("y_rel", &line.y_rel, &chan.y_rel),
+            ("v_cmd_a", &line.v_cmd_a, &chan.v_cmd_a),
+            ("v_cmd_g", &line.v_cmd_g, &chan.v_cmd_g),
+            ("beta_a", &line.beta_a, &chan.beta_a),
+            ("e_in_obs_g", &line.e_in_obs_g, &chan.e_in_obs_g),
+        ] {
+            assert_eq!(bits(a), bits(b), "{mode} at {delay} s: {name}");
+        }
+        assert_eq!(s_line.pc_duty_a, s_chan.pc_duty_a, "{mode} at {delay} s");
+    }
+}
+
+#[test]
+fn through_two_channel_fmus_with_jitter_and_loss_the_pc_turns_divergence_into_convergence() {
+    // The channel's own uniform jitter (+-0.1 s) and Bernoulli loss (30 %), newest-packet hold.
+    // Measured: OFF at 2 s does not converge (4.5 / 4.3 m after 60 s); the 2-D port converges at 0.9 s
+    // (43.2 s, 0.02 / 0.00 m after 60 s) and at 2 s (51.9 s, 0.65 / 0.00 m); margins >= -1.0e-6 J (eps).
+    let with_link_faults = |delay: f64, mode: &str| Config {
+        jitter: 0.1,
+        loss: 0.3,
+        seed: 7,
+        ..approach_config(delay, mode)
+    };
+    let (off, _) = run_reduced_channels(&with_link_faults(2.0, "OFF"));
+    assert!(off.t_conv.is_none() && off.late_x > 2.0, "{off:?}");
+    for delay in [0.9, 2.0] {
+        let (s, _) = run_reduced_channels(&with_link_faults(delay, "VECTOR"));
+        assert_passive(&format!("VECTOR at {delay} s through channels"), &s);
+        let t = s
+            .t_conv
+            .unwrap_or_else(|| panic!("VECTOR at {delay} s converges: {s:?}"));
+        assert!(t < 60.0, "{t}");
+        assert!(s.late_x < 1.0 && s.late_y < 0.6, "{s:?}");
     }
 }

@@ -1,6 +1,7 @@
 //! Test helpers: the reusable reduced loop ([`reduced`]) and an in-process endpoint for it.
 #![allow(dead_code)]
 
+pub mod channel_link;
 pub mod reduced;
 
 use std::collections::HashMap;
@@ -105,5 +106,14 @@ pub fn run_reduced(cfg: &Config) -> (reduced::Summary, reduced::Trace) {
     let mut ga = reduced::DelayLine::new(cfg.delay_ga, cfg.jitter, cfg.loss, cfg.seed ^ 0x9e37);
     ag.delay_step = cfg.delay_step;
     ga.delay_step = cfg.delay_step;
+    reduced::run(cfg, &mut a, &mut g, &mut ag, &mut ga)
+}
+
+/// Run the reduced loop with in-process instances and two instances of the channel FMU.
+pub fn run_reduced_channels(cfg: &Config) -> (reduced::Summary, reduced::Trace) {
+    let (mut a, mut g) = make_pair(cfg);
+    let seed = cfg.seed as i32;
+    let mut ag = channel_link::ChannelLink::new("link_ag", cfg, cfg.delay_ag, seed);
+    let mut ga = channel_link::ChannelLink::new("link_ga", cfg, cfg.delay_ga, seed ^ 0x9e37);
     reduced::run(cfg, &mut a, &mut g, &mut ag, &mut ga)
 }
