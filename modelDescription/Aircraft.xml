@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{f3d9ace8-8199-8b79-b348-378784b2761e}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{b132526a-fa6f-8e1c-a10c-3fa9f0ad5416}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -155,292 +155,313 @@
     <ScalarVariable name="dT_cmd_dh" valueReference="29" description="Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd_applied" valueReference="30" description="Thrust command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_line" valueReference="30" description="Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V&apos;) = clamp(T_line + dT_line_dV (V&apos; - V_k_des), T_cmd_lo, T_cmd_hi) exactly" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_lat_cmd" valueReference="31" description="Commanded lateral force m*a_lat (positive turns towards increasing course)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_line_dV" valueReference="31" description="Slope of T_line with respect to V_k_des" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_cmd_lo" valueReference="32" description="Thrust command of the lowest speed command at the present state (lower bound of T_cmd over V_k_des)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_lat_dchi" valueReference="32" description="Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_cmd_hi" valueReference="33" description="Thrust command of the highest speed command at the present state (upper bound of T_cmd over V_k_des)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dT_line_dh" valueReference="34" description="Slope of T_line with respect to h_des (0 while a height-rate limit acts)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dT_cmd_lo_dh" valueReference="35" description="Slope of T_cmd_lo with respect to h_des" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dT_cmd_hi_dh" valueReference="36" description="Slope of T_cmd_hi with respect to h_des" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_cmd_applied" valueReference="37" description="Thrust command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_lat_cmd" valueReference="38" description="Commanded lateral force m*a_lat (positive turns towards increasing course)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="dF_lat_dchi" valueReference="39" description="Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="F_lat_cmd_applied" valueReference="33" description="Lateral force command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_lat_cmd_applied" valueReference="40" description="Lateral force command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Omega" valueReference="34" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Omega" valueReference="41" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="STE_dot_sp" valueReference="35" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="STE_dot_sp" valueReference="42" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="STE_dot_est" valueReference="36" description="TECS specific total energy rate estimate (filtered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="STE_dot_est" valueReference="43" description="TECS specific total energy rate estimate (filtered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="SEB_dot_sp" valueReference="37" description="TECS specific energy balance rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="SEB_dot_sp" valueReference="44" description="TECS specific energy balance rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="SEB_dot_est" valueReference="38" description="TECS specific energy balance rate estimate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="SEB_dot_est" valueReference="45" description="TECS specific energy balance rate estimate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="h_dot_sp" valueReference="39" description="TECS height-rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_dot_sp" valueReference="46" description="TECS height-rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_dot_sp" valueReference="40" description="TECS ground-speed-rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_dot_sp" valueReference="47" description="TECS ground-speed-rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_sp" valueReference="41" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_sp" valueReference="48" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_c" valueReference="42" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_c" valueReference="49" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="underspeed" valueReference="43" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="underspeed" valueReference="50" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_spec" valueReference="44" description="Specific total energy g*h + |v|^2/2 (ground velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_spec" valueReference="51" description="Specific total energy g*h + |v|^2/2 (ground velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_thrust" valueReference="45" description="Specific work of the thrust since t0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W_thrust" valueReference="52" description="Specific work of the thrust since t0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_aero" valueReference="46" description="Specific work of the aerodynamic force (drag) since t0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W_aero" valueReference="53" description="Specific work of the aerodynamic force (drag) since t0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="u_g" valueReference="47" description="Turbulence velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_g" valueReference="54" description="Turbulence velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_g" valueReference="48" description="Turbulence velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_g" valueReference="55" description="Turbulence velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="w_g" valueReference="49" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_g" valueReference="56" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u" valueReference="50" description="Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_u" valueReference="57" description="Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w" valueReference="51" description="Dryden sigma_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_w" valueReference="58" description="Dryden sigma_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="L_u" valueReference="52" description="Dryden scale L_u = L_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_u" valueReference="59" description="Dryden scale L_u = L_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="L_w" valueReference="53" description="Dryden scale L_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_w" valueReference="60" description="Dryden scale L_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_total_x" valueReference="54" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_total_x" valueReference="61" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_total_y" valueReference="55" description="Steady wind plus gust towards y (air velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_total_y" valueReference="62" description="Steady wind plus gust towards y (air velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="56" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="63" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.02" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="x0" valueReference="57" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0" valueReference="64" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y0" valueReference="58" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="y0" valueReference="65" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h0" valueReference="59" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h0" valueReference="66" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k0" valueReference="60" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_k0" valueReference="67" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="chi0" valueReference="61" description="Initial course" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chi0" valueReference="68" description="Initial course" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h_crash" valueReference="62" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_crash" valueReference="69" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="63" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass" valueReference="70" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="11"/>
     </ScalarVariable>
-    <ScalarVariable name="Jx" valueReference="64" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jx" valueReference="71" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.8244"/>
     </ScalarVariable>
-    <ScalarVariable name="Jy" valueReference="65" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jy" valueReference="72" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.135"/>
     </ScalarVariable>
-    <ScalarVariable name="Jz" valueReference="66" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jz" valueReference="73" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.759"/>
     </ScalarVariable>
-    <ScalarVariable name="Jxz" valueReference="67" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jxz" valueReference="74" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.1204"/>
     </ScalarVariable>
-    <ScalarVariable name="S_wing" valueReference="68" description="Wing area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_wing" valueReference="75" description="Wing area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.55"/>
     </ScalarVariable>
-    <ScalarVariable name="b" valueReference="69" description="Wing span" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b" valueReference="76" description="Wing span" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.8956"/>
     </ScalarVariable>
-    <ScalarVariable name="c" valueReference="70" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c" valueReference="77" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.18994"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="71" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="78" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="1.2682"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="72" description="Gravity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="79" description="Gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="C_D_p" valueReference="73" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_D_p" valueReference="80" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.043"/>
     </ScalarVariable>
-    <ScalarVariable name="C_n_p" valueReference="74" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_n_p" valueReference="81" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.069"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_x" valueReference="75" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_x" valueReference="82" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_y" valueReference="76" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_y" valueReference="83" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_h" valueReference="77" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_h" valueReference="84" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulence" valueReference="78" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turbulence" valueReference="85" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="turb_seed" valueReference="79" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turb_seed" valueReference="86" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="turb_h_ref" valueReference="80" description="Height at which the Dryden scales and intensities are evaluated; 0: the aircraft&apos;s current height (MIL-F-8785C low altitude, L_w = h)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turb_h_ref" valueReference="87" description="Height at which the Dryden scales and intensities are evaluated; 0: the aircraft&apos;s current height (MIL-F-8785C low altitude, L_w = h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t0" valueReference="81" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t0" valueReference="88" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_amp" valueReference="82" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_amp" valueReference="89" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_dir" valueReference="83" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_dir" valueReference="90" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_up" valueReference="84" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_up" valueReference="91" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_hold" valueReference="85" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_hold" valueReference="92" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_down" valueReference="86" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_down" valueReference="93" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="87" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="94" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MIN" valueReference="88" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MIN" valueReference="95" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MAX" valueReference="89" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MAX" valueReference="96" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_ALT_TC" valueReference="90" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_ALT_TC" valueReference="97" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_TAS_TC" valueReference="91" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_TAS_TC" valueReference="98" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_HRATE_FF" valueReference="92" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_HRATE_FF" valueReference="99" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_STE_R_TC" valueReference="93" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_STE_R_TC" valueReference="100" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="94" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="101" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_THR_DAMP" valueReference="95" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_THR_DAMP" valueReference="102" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="96" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="103" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="97" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="104" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="98" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="105" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="99" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="106" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="100" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="107" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_VERT_ACC" valueReference="101" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_VERT_ACC" valueReference="108" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="102" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="109" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="103" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="110" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MIN" valueReference="104" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MIN" valueReference="111" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MAX" valueReference="105" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MAX" valueReference="112" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="106" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="113" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="17"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="107" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="114" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="26"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="108" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="115" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="109" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="116" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_theta" valueReference="110" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_theta" valueReference="117" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-3"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_theta" valueReference="111" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_theta" valueReference="118" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="-0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_e_max" valueReference="112" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_e_max" valueReference="119" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_hold" valueReference="113" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_hold" valueReference="120" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_chi" valueReference="114" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_chi" valueReference="121" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_chi" valueReference="115" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_chi" valueReference="122" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_max" valueReference="116" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="phi_max" valueReference="123" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_phi" valueReference="117" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_phi" valueReference="124" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_phi" valueReference="118" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_phi" valueReference="125" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_phi" valueReference="119" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_phi" valueReference="126" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_a_max" valueReference="120" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_a_max" valueReference="127" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_bank_prot" valueReference="121" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_bank_prot" valueReference="128" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_rate_max" valueReference="122" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="roll_rate_max" valueReference="129" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_yaw_damper" valueReference="123" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_yaw_damper" valueReference="130" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_yaw_washout" valueReference="124" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_yaw_washout" valueReference="131" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_max" valueReference="125" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_max" valueReference="132" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>
@@ -498,6 +519,13 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5"/>
@@ -552,6 +580,13 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

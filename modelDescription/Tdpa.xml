@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{fedafaeb-4604-8001-9ede-44110494203d}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{d7e4830c-42bf-8351-9e66-73cff2a119ca}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -217,172 +217,180 @@
     <ScalarVariable name="phi" valueReference="54" description="Own roll angle (flare gate)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f" valueReference="55" description="Effort at the held command: total thrust command T_cmd (aircraft) or force estimate f_est (ground)" causality="input" variability="continuous">
+    <ScalarVariable name="f" valueReference="55" description="Effort line at the held command: f(V&apos;) = clamp(f + df_dV (V&apos; - V_k_des), f_min, f_max); aircraft: T_line (the thrust command T_cmd with the speed-path limits removed), ground: f_est" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_dV" valueReference="56" description="Slope of the effort with respect to V_k_des (0 while a limit is active)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0"/>
+    <ScalarVariable name="f_min" valueReference="56" description="Lower bound of the effort over all speed commands (aircraft: T_cmd_lo; the default means none)" causality="input" variability="continuous">
+      <Real unit="N" start="-1000000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="df_dh" valueReference="57" description="Slope of the effort with respect to h_des (aircraft: dT_cmd_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
+    <ScalarVariable name="f_max" valueReference="57" description="Upper bound of the effort over all speed commands (aircraft: T_cmd_hi; the default means none)" causality="input" variability="continuous">
+      <Real unit="N" start="1000000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="df_min_dh" valueReference="58" description="Slope of f_min with respect to h_des (aircraft: dT_cmd_lo_dh)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat" valueReference="58" description="Lateral effort at the held course command" causality="input" variability="continuous">
+    <ScalarVariable name="df_max_dh" valueReference="59" description="Slope of f_max with respect to h_des (aircraft: dT_cmd_hi_dh)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="df_dV" valueReference="60" description="Slope of the effort line with respect to V_k_des (aircraft: dT_line_dV)" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="df_dh" valueReference="61" description="Slope of the effort with respect to h_des (aircraft: dT_cmd_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
+      <Real unit="N/m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat" valueReference="62" description="Lateral effort at the held course command" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_lat_dchi" valueReference="59" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
+    <ScalarVariable name="df_lat_dchi" valueReference="63" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
       <Real unit="N/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_trim" valueReference="60" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
+    <ScalarVariable name="f_trim" valueReference="64" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_applied" valueReference="61" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
+    <ScalarVariable name="f_applied" valueReference="65" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_applied" valueReference="62" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat_applied" valueReference="66" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_r" valueReference="63" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
+    <ScalarVariable name="x_r" valueReference="67" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_r" valueReference="64" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
+    <ScalarVariable name="y_r" valueReference="68" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vx_r" valueReference="65" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
+    <ScalarVariable name="vx_r" valueReference="69" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vy_r" valueReference="66" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
+    <ScalarVariable name="vy_r" valueReference="70" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_r" valueReference="67" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
+    <ScalarVariable name="V_r" valueReference="71" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_r" valueReference="68" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
+    <ScalarVariable name="f_r" valueReference="72" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_r" valueReference="69" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat_r" valueReference="73" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_r" valueReference="70" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
+    <ScalarVariable name="fx_r" valueReference="74" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_r" valueReference="71" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
+    <ScalarVariable name="fy_r" valueReference="75" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="e_in_r" valueReference="72" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
+    <ScalarVariable name="e_in_r" valueReference="76" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
       <Real unit="J" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="epoch_r" valueReference="73" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
+    <ScalarVariable name="epoch_r" valueReference="77" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
       <Real unit="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_sent_r" valueReference="74" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
+    <ScalarVariable name="t_sent_r" valueReference="78" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="valid_r" valueReference="75" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
+    <ScalarVariable name="valid_r" valueReference="79" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="tdpa_on" valueReference="76" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
+    <ScalarVariable name="tdpa_on" valueReference="80" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k_des" valueReference="77" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_k_des" valueReference="81" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi_des" valueReference="78" description="Course command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi_des" valueReference="82" description="Course command" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="h_des" valueReference="79" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_des" valueReference="83" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="phase" valueReference="80" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="phase" valueReference="84" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_retry" valueReference="81" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_retry" valueReference="85" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="82" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="landed" valueReference="86" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="e_in" valueReference="83" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_in" valueReference="87" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="epoch" valueReference="84" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="epoch" valueReference="88" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="f_pred" valueReference="85" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_pred" valueReference="89" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_pred" valueReference="86" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_lat_pred" valueReference="90" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_pred" valueReference="87" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fx_pred" valueReference="91" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_pred" valueReference="88" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fy_pred" valueReference="92" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="x_rel_hat" valueReference="89" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_rel_hat" valueReference="93" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_rel_hat" valueReference="90" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_rel_hat" valueReference="94" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="age" valueReference="91" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="age" valueReference="95" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_hat" valueReference="92" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_hat" valueReference="96" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi_hat" valueReference="93" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi_hat" valueReference="97" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="W" valueReference="94" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W" valueReference="98" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="95" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="99" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
       <Real unit="(m/s)/N"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda" valueReference="96" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lambda" valueReference="100" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_in" valueReference="97" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_in" valueReference="101" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_out" valueReference="98" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_out" valueReference="102" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_out_sent" valueReference="99" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_out_sent" valueReference="103" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_pc" valueReference="100" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_pc" valueReference="104" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pc_active" valueReference="101" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="pc_active" valueReference="105" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="margin" valueReference="102" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="margin" valueReference="106" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="margin_pred" valueReference="103" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="margin_pred" valueReference="107" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="n_pc" valueReference="104" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_pc" valueReference="108" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_incomplete" valueReference="105" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_incomplete" valueReference="109" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_guard" valueReference="106" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_guard" valueReference="110" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_resets" valueReference="107" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_resets" valueReference="111" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -410,12 +418,12 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -443,6 +451,10 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

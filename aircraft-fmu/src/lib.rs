@@ -28,7 +28,9 @@
 //! `T_cmd` is the thrust that TECS commands at the present state for the currently held `V_k_des`, and
 //! `dT_cmd_dV` its exact slope with respect to `V_k_des` (zero while a limit acts). A master that writes a
 //! new command `V'` can therefore predict the thrust command of the first internal step of the next
-//! `fmi2DoStep` as `T_cmd + dT_cmd_dV (V' - V_k_des)`; `T_cmd_applied` reports the thrust command actually
+//! `fmi2DoStep` as `T_cmd + dT_cmd_dV (V' - V_k_des)` as long as no limit changes between the two commands,
+//! and over the whole range as `clamp(T_line + dT_line_dV (V' - V_k_des), T_cmd_lo, T_cmd_hi)` (the speed
+//! path's limits compose to one clamped line, [`tecs::TecsOut::t_line`]); `T_cmd_applied` reports the thrust command actually
 //! used in the first internal step of the last `fmi2DoStep` (or after the last input write). Likewise `F_lat_cmd` (commanded
 //! lateral force `m a_lat`) and `dF_lat_dchi` for the course command.
 //!
@@ -569,6 +571,48 @@ impl Model for Aircraft {
             "dT_cmd_dh",
             "Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)",
             |m| m.law.tecs.dt_cmd_dh,
+        )
+        .unit("N/m");
+        t.real_output(
+            "T_line",
+            "Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V') = clamp(T_line + dT_line_dV (V' - V_k_des), T_cmd_lo, T_cmd_hi) exactly",
+            |m| m.law.tecs.t_line,
+        )
+        .unit("N");
+        t.real_output(
+            "dT_line_dV",
+            "Slope of T_line with respect to V_k_des",
+            |m| m.law.tecs.dt_line_dv,
+        )
+        .unit("N.s/m");
+        t.real_output(
+            "T_cmd_lo",
+            "Thrust command of the lowest speed command at the present state (lower bound of T_cmd over V_k_des)",
+            |m| m.law.tecs.t_cmd_lo,
+        )
+        .unit("N");
+        t.real_output(
+            "T_cmd_hi",
+            "Thrust command of the highest speed command at the present state (upper bound of T_cmd over V_k_des)",
+            |m| m.law.tecs.t_cmd_hi,
+        )
+        .unit("N");
+        t.real_output(
+            "dT_line_dh",
+            "Slope of T_line with respect to h_des (0 while a height-rate limit acts)",
+            |m| m.law.tecs.dt_line_dh,
+        )
+        .unit("N/m");
+        t.real_output(
+            "dT_cmd_lo_dh",
+            "Slope of T_cmd_lo with respect to h_des",
+            |m| m.law.tecs.dt_lo_dh,
+        )
+        .unit("N/m");
+        t.real_output(
+            "dT_cmd_hi_dh",
+            "Slope of T_cmd_hi with respect to h_des",
+            |m| m.law.tecs.dt_hi_dh,
         )
         .unit("N/m");
         t.real_output(

@@ -187,6 +187,22 @@ pub struct TecsOut {
     /// machine moves `h_des` in the same step as the speed command, and the passivity controller must
     /// know the effort of both changes.
     pub dt_cmd_dh: f64,
+    /// The thrust command as a function of the speed command over its whole range, exactly:
+    /// `t_cmd(V') = clamp(t_line + dt_line_dv (V' - V_k_des), t_cmd_lo, t_cmd_hi)`. Every limit on the
+    /// speed path (envelope, `V_dot_sp`, `STE_dot_sp`, thrust) is an increasing affine map followed by a
+    /// clamp, and such a composition is one line clamped to its values at the two ends (`t_line` is the
+    /// law with those limits removed, `t_cmd_lo` / `t_cmd_hi` the law at `V' = -inf` / `+inf`). N, N/(m/s).
+    pub t_line: f64,
+    pub dt_line_dv: f64,
+    pub t_cmd_lo: f64,
+    pub t_cmd_hi: f64,
+    /// Slope of `t_line` with respect to `h_des` (0 while a height-rate limit acts), N/m.
+    pub dt_line_dh: f64,
+    /// Slopes of `t_cmd_lo` and `t_cmd_hi` with respect to `h_des`, N/m: a bound set by the speed
+    /// envelope or the `V_dot_sp` limit moves with the height command like the line; one set by the
+    /// `STE_dot_sp` or thrust limit does not.
+    pub dt_lo_dh: f64,
+    pub dt_hi_dh: f64,
     pub theta_sp_unc: f64,
     pub theta_sp: f64,
     pub delta_e: f64,
@@ -252,8 +268,11 @@ pub fn evaluate(
     let t_ff = m.trim.thrust + m.trim.d_ind * tan2;
     let k_e = m.mass * inv_vk; // N per (m^2/s^3)
     let inv_k_e = vk * m.inv_mass;
-    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh) = match thrust_hold {
-        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0, 0.0),
+    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh, line) = match thrust_hold {
+        Some(th) => {
+            let tc = th.clamp(m.t_min, m.t_max);
+            (th, th, tc, 0.0, 0.0, [tc, 0.0, tc, tc, 0.0, 0.0, 0.0])
+        }
         None => {
             let t_unc =
                 t_ff + k_e * (ste_dot_sp + p.thr_damp * (ste_dot_sp - ste_dot_est)) + s.i_thr;
@@ -274,7 +293,37 @@ pub fn evaluate(
             } else {
                 (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
             };
-            (t_unc, t_blend, t_cmd, slope, slope_h)
+            // The whole thrust-of-command function (see `TecsOut::t_line`): the law at the two ends of
+            // the envelope (anything beyond it gives the same), and the law without the speed-path limits.
+            let slope_line_h = if h_active {
+                0.0
+            } else {
+                (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
+            };
+            // (thrust, its slope in h_des) at one end of the envelope: a bound set by the envelope or
+            // the V_dot_sp limit moves with h_des like the line, one set by STE_dot_sp or thrust does not.
+            let thrust_at = |v_env: f64| {
+                let v_sp = r * v_lo + (1.0 - r) * v_env;
+                let v_dot = ((v_sp - m.v_k) * p.inv_tas_tc)
+                    .clamp(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
+                let ste_u = spe_dot_sp + m.v_k * v_dot;
+                let ste = ste_u.clamp(ste_min, ste_max);
+                let t_u = t_ff + k_e * (ste + p.thr_damp * (ste - ste_dot_est)) + s.i_thr;
+                let t_b = r * m.t_max + (1.0 - r) * t_u;
+                let t_c = t_b.clamp(m.t_min, m.t_max);
+                let fixed = ste != ste_u || t_c != t_b;
+                (t_c, if fixed { 0.0 } else { slope_line_h })
+            };
+            let ste_line =
+                spe_dot_sp + m.v_k * ((r * v_lo + (1.0 - r) * v_k_des - m.v_k) * p.inv_tas_tc);
+            let t_line = r * m.t_max
+                + (1.0 - r)
+                    * (t_ff + k_e * (ste_line + p.thr_damp * (ste_line - ste_dot_est)) + s.i_thr);
+            let slope_line =
+                (1.0 - r) * (1.0 - r) * k_e * (1.0 + p.thr_damp) * m.v_k * p.inv_tas_tc;
+            let (lo, hi) = (thrust_at(v_lo), thrust_at(v_hi));
+            let line = [t_line, slope_line, lo.0, hi.0, slope_line_h, lo.1, hi.1];
+            (t_unc, t_blend, t_cmd, slope, slope_h, line)
         }
     };
 
@@ -324,6 +373,13 @@ pub fn evaluate(
         t_cmd,
         dt_cmd_dv,
         dt_cmd_dh,
+        t_line: line[0],
+        dt_line_dv: line[1],
+        t_cmd_lo: line[2],
+        t_cmd_hi: line[3],
+        dt_line_dh: line[4],
+        dt_lo_dh: line[5],
+        dt_hi_dh: line[6],
         theta_sp_unc,
         theta_sp,
         delta_e,

@@ -158,3 +158,63 @@ fn thrust_slope_with_respect_to_the_height_command_matches_finite_differences() 
     assert!(checked >= 5, "{checked}");
     assert!(worst < 1e-7, "{worst}");
 }
+
+/// The clamped line `clamp(T_line + dT_line_dV (V' - V), T_cmd_lo, T_cmd_hi)` is the thrust command
+/// of any speed command V' at the present state, limits included: in turbulence, in under-speed and with
+/// commands far beyond the envelope (the regime where the local slope alone mispredicts: the landing's
+/// passivity controller moves the command by several m/s in one step).
+#[test]
+fn clamped_line_gives_the_thrust_command_of_every_speed_command() {
+    let mut inst = Inst::new("aircraft");
+    assert_eq!(inst.set_int("turbulence", 3), Status::Ok);
+    assert_eq!(inst.set_int("turb_seed", 5), Status::Ok);
+    assert_eq!(inst.init(0.0, None), Status::Ok, "{:?}", inst.logs());
+    let mut worst: f64 = 0.0;
+    let (mut n_clamped, mut n_line, mut n_under) = (0, 0, 0);
+    for k in 0..1500 {
+        let t = k as f64 * H;
+        // Slow speed and height excursions that reach under-speed and the thrust limits.
+        let v_cmd = 17.0 + 6.0 * (0.05 * t).sin();
+        assert_eq!(inst.set("V_k_des", v_cmd), Status::Ok);
+        assert_eq!(
+            inst.set("h_des", 30.0 + 15.0 * (0.03 * t).sin()),
+            Status::Ok
+        );
+        assert_eq!(inst.do_step(t, H), Status::Ok);
+        if k % 10 != 0 {
+            continue;
+        }
+        if inst.get("underspeed") > 0.0 {
+            n_under += 1;
+        }
+        let (line, slope, lo, hi) = (
+            inst.get("T_line"),
+            inst.get("dT_line_dV"),
+            inst.get("T_cmd_lo"),
+            inst.get("T_cmd_hi"),
+        );
+        assert!(lo <= hi, "bounds {lo} > {hi}");
+        let snap = inst.save_state();
+        for dv in [-30.0, -8.0, -3.0, -0.7, 0.0, 0.4, 2.5, 6.0, 30.0] {
+            assert_eq!(inst.set("V_k_des", v_cmd + dv), Status::Ok);
+            let actual = inst.get("T_cmd");
+            let unclamped = line + slope * dv;
+            let predicted = unclamped.max(lo).min(hi);
+            if predicted != unclamped {
+                n_clamped += 1;
+            } else {
+                n_line += 1;
+            }
+            worst = worst.max((actual - predicted).abs());
+        }
+        assert_eq!(inst.restore_state(&snap), Status::Ok);
+    }
+    println!(
+        "clamped line vs T_cmd: worst {worst:.2e} N ({n_line} on the line, {n_clamped} clamped, {n_under} samples in under-speed)"
+    );
+    assert!(worst < 1e-9, "worst {worst} N");
+    assert!(
+        n_clamped > 100 && n_line > 100 && n_under > 0,
+        "{n_line} / {n_clamped} / {n_under}"
+    );
+}

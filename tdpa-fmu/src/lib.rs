@@ -60,6 +60,12 @@ pub struct Inputs {
     pub df_dv: f64,
     /// Slope of the effort with respect to the height command (aircraft: dT_cmd_dh), N/m.
     pub df_dh: f64,
+    /// Bounds of the effort over all speed commands (aircraft: T_cmd_lo, T_cmd_hi), N.
+    pub f_min: f64,
+    pub f_max: f64,
+    /// Slopes of the bounds with respect to the height command (aircraft: dT_cmd_lo_dh, dT_cmd_hi_dh), N/m.
+    pub df_min_dh: f64,
+    pub df_max_dh: f64,
     pub f_lat: f64,
     pub df_lat_dchi: f64,
     pub f_trim: f64,
@@ -317,6 +323,9 @@ impl Tdpa {
             // The effort at the held speed command and at the height command about to be sent: the
             // state machine has already moved h_des in this step (exact for an effort affine in h_des).
             f: self.u.f - self.trim() + self.u.df_dh * (self.y.h_des - self.s.h_sent),
+            // The bounds move with h_des by their own slopes (exact while no limit changes in the step).
+            f_min: self.u.f_min - self.trim() + self.u.df_min_dh * (self.y.h_des - self.s.h_sent),
+            f_max: self.u.f_max - self.trim() + self.u.df_max_dh * (self.y.h_des - self.s.h_sent),
             df_dv: self.u.df_dv,
             v_held: self.s.v_sent,
             f_lat: self.u.f_lat,
@@ -624,10 +633,42 @@ impl Model for Tdpa {
         )
         .unit("rad")
         .start(0.0);
-        t.real_input("f", "Effort at the held command: total thrust command T_cmd (aircraft) or force estimate f_est (ground)", |m| m.u.f, |m, v| m.u.f = v).unit("N").start(0.0);
+        t.real_input("f", "Effort line at the held command: f(V') = clamp(f + df_dV (V' - V_k_des), f_min, f_max); aircraft: T_line (the thrust command T_cmd with the speed-path limits removed), ground: f_est", |m| m.u.f, |m, v| m.u.f = v).unit("N").start(0.0);
+        t.real_input(
+            "f_min",
+            "Lower bound of the effort over all speed commands (aircraft: T_cmd_lo; the default means none)",
+            |m| m.u.f_min,
+            |m, v| m.u.f_min = v,
+        )
+        .unit("N")
+        .start(-1e12);
+        t.real_input(
+            "f_max",
+            "Upper bound of the effort over all speed commands (aircraft: T_cmd_hi; the default means none)",
+            |m| m.u.f_max,
+            |m, v| m.u.f_max = v,
+        )
+        .unit("N")
+        .start(1e12);
+        t.real_input(
+            "df_min_dh",
+            "Slope of f_min with respect to h_des (aircraft: dT_cmd_lo_dh)",
+            |m| m.u.df_min_dh,
+            |m, v| m.u.df_min_dh = v,
+        )
+        .unit("N/m")
+        .start(0.0);
+        t.real_input(
+            "df_max_dh",
+            "Slope of f_max with respect to h_des (aircraft: dT_cmd_hi_dh)",
+            |m| m.u.df_max_dh,
+            |m, v| m.u.df_max_dh = v,
+        )
+        .unit("N/m")
+        .start(0.0);
         t.real_input(
             "df_dV",
-            "Slope of the effort with respect to V_k_des (0 while a limit is active)",
+            "Slope of the effort line with respect to V_k_des (aircraft: dT_line_dV)",
             |m| m.u.df_dv,
             |m, v| m.u.df_dv = v,
         )
@@ -967,6 +1008,12 @@ impl Model for Tdpa {
     }
 
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
+        if self.u.f_min > self.u.f_max {
+            return Err(ModelError::new(format!(
+                "inputs f_min = {} N and f_max = {} N: the effort bounds must satisfy f_min <= f_max",
+                self.u.f_min, self.u.f_max
+            )));
+        }
         let kind = self.port_kind();
         let v_land = self.p.v_land;
         let t_now = if self.p.inputs_at_step_end { t + dt } else { t };

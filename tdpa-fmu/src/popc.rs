@@ -404,6 +404,8 @@ mod tests {
     fn model(f: f64, b: f64) -> EffortModel {
         EffortModel {
             f,
+            f_min: f64::NEG_INFINITY,
+            f_max: f64::INFINITY,
             df_dv: b,
             v_held: 20.0,
             f_lat: 0.0,
@@ -535,6 +537,8 @@ mod tests {
         let s = PcSettings::default();
         let m = EffortModel {
             f: 12.0,
+            f_min: f64::NEG_INFINITY,
+            f_max: f64::INFINITY,
             df_dv: 5.5,
             v_held: 21.0,
             f_lat: 2.0,
@@ -628,6 +632,8 @@ mod solver_tests {
             let u = |r: &mut Rng, a: f64, b: f64| a + (b - a) * r.uniform();
             let m = EffortModel {
                 f: u(&mut r, -500.0, 1000.0),
+                f_min: f64::NEG_INFINITY,
+                f_max: f64::INFINITY,
                 df_dv: u(&mut r, 0.0, 2000.0),
                 v_held: u(&mut r, 15.0, 25.0),
                 f_lat: u(&mut r, -300.0, 300.0),

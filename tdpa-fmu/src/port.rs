@@ -60,7 +60,12 @@ pub fn wrap_pi(a: f64) -> f64 {
 pub struct EffortModel {
     /// Effort at the held command (already reduced by the trim effort in deviation mode), N.
     pub f: f64,
-    /// Slope with respect to the ground-speed command, N/(m/s) (0 while a vehicle limit is active).
+    /// Bounds of the effort over all ground-speed commands, N: the effort of command v is the line
+    /// f + df_dv (v - v_held) clamped to [f_min, f_max] (a vehicle whose limits are increasing affine
+    /// maps followed by clamps, like TECS's speed path, has exactly this form).
+    pub f_min: f64,
+    pub f_max: f64,
+    /// Slope of the line with respect to the ground-speed command, N/(m/s).
     pub df_dv: f64,
     /// Held ground-speed command, m/s.
     pub v_held: f64,
@@ -77,7 +82,10 @@ pub struct EffortModel {
 impl EffortModel {
     /// Longitudinal effort of ground-speed command `v`, N.
     pub fn long(&self, v: f64) -> f64 {
-        self.f + self.df_dv * (v - self.v_held)
+        // max/min, not clamp: inconsistent bounds are refused before they get here, and must never panic.
+        (self.f + self.df_dv * (v - self.v_held))
+            .max(self.f_min)
+            .min(self.f_max)
     }
 
     /// Lateral effort of course command `chi`, N.
@@ -96,8 +104,10 @@ impl EffortModel {
     /// The command at which the modelled effort vanishes (the admittance PC's end point), if the slopes
     /// allow one: V0 = V_held - f / df_dV (and chi0 = chi_held - f_lat / df_lat_dchi for the 2-D port).
     /// `slope_min` rejects slopes so small that V0 would be meaningless.
+    /// The line's zero is the clamped effort's zero only when zero lies strictly inside the bounds.
     pub fn zero_effort_speed(&self, slope_min: f64) -> Option<f64> {
-        (self.df_dv > slope_min).then(|| self.v_held - self.f / self.df_dv)
+        (self.df_dv > slope_min && self.f_min < 0.0 && self.f_max > 0.0)
+            .then(|| self.v_held - self.f / self.df_dv)
     }
 
     /// See [`EffortModel::zero_effort_speed`]; the course of zero lateral effort, rad.
@@ -183,6 +193,8 @@ mod tests {
     fn effort_model_affine_and_vector_composition() {
         let m = EffortModel {
             f: 12.0,
+            f_min: f64::NEG_INFINITY,
+            f_max: f64::INFINITY,
             df_dv: 5.5,
             v_held: 20.0,
             f_lat: 1.0,
@@ -208,9 +220,35 @@ mod tests {
     }
 
     #[test]
+    fn bounded_effort_is_the_clamped_line_and_has_a_zero_only_inside_its_bounds() {
+        let m = EffortModel {
+            f: 12.0,
+            f_min: 4.0,
+            f_max: 20.0,
+            df_dv: 5.5,
+            v_held: 20.0,
+            f_lat: 0.0,
+            df_lat_dchi: 0.0,
+            chi_held: 0.0,
+            chi_act: 0.0,
+        };
+        assert_eq!(m.long(20.0), 12.0);
+        assert!((m.long(21.0) - 17.5).abs() < 1e-12);
+        assert_eq!(m.long(30.0), 20.0);
+        assert_eq!(m.long(10.0), 4.0);
+        // The line's zero (17.8 m/s) is not a zero of the bounded effort (>= 4 N everywhere).
+        assert!(m.zero_effort_speed(1e-9).is_none());
+        let m = EffortModel { f_min: -3.0, ..m };
+        let v0 = m.zero_effort_speed(1e-9).expect("zero inside the bounds");
+        assert!(m.long(v0).abs() < 1e-12);
+    }
+
+    #[test]
     fn powers_of_both_ports() {
         let m = EffortModel {
             f: 10.0,
+            f_min: f64::NEG_INFINITY,
+            f_max: f64::INFINITY,
             df_dv: 2.0,
             v_held: 20.0,
             f_lat: 0.0,

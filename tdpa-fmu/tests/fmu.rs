@@ -642,6 +642,21 @@ fn bad_parameters_are_refused_with_a_log_naming_them() {
 }
 
 #[test]
+fn inverted_effort_bounds_are_an_error_naming_them() {
+    let mut i = instance(0, 1, &[]);
+    assert_eq!(i.set("f_min", 5.0), Status::Ok);
+    assert_eq!(i.set("f_max", 1.0), Status::Ok);
+    assert_eq!(i.do_step(1.0, 0.01), Status::Error);
+    assert!(
+        i.logs()
+            .iter()
+            .any(|l| l.message.contains("f_min = 5 N and f_max = 1 N")),
+        "{:?}",
+        i.logs()
+    );
+}
+
+#[test]
 fn state_save_and_restore_is_bitwise() {
     let mut i = instance(0, 1, &[]);
     own(

@@ -310,6 +310,50 @@ fn at_short_delay_the_pc_acts_while_the_gap_closes() {
     assert!(on.t_land > off.t_land, "{tab}");
 }
 
+/// R8 beyond the Fig. 9 seed: turbulence seeds (found by `scripts/sweep.py`) in which the aircraft's
+/// thrust command sat on a limit of TECS's speed path (V_dot_sp, thrust) while the PC moved the
+/// speed command. With an effort model that was only the local slope, the effort predicted for the
+/// modified command missed the applied one and the margin fell to -67, -24, -3.8 and -1.9 J; with the
+/// clamped line (`T_line`, `T_cmd_lo`, `T_cmd_hi`) it stays above -eps in every one.
+#[test]
+fn passivity_holds_in_the_turbulence_seeds_where_thrust_limits_act() {
+    let cases: [(f64, i64); 4] = [
+        (0.9, 1816085911),
+        (0.6, 1314926924),
+        (0.3, 2137240795),
+        (0.6, 1209486839),
+    ];
+    let runs: Vec<Run> = std::thread::scope(|sc| {
+        let hs: Vec<_> = cases
+            .iter()
+            .map(|&(d, seed)| {
+                sc.spawn(move || {
+                    let mut sets = delay_sets(d, true);
+                    sets.push(format!("aircraft.turb_seed={seed}"));
+                    run(
+                        &format!("T = {d} s, turbulence seed {seed}"),
+                        &["fig9.ssv"],
+                        &sets,
+                        None,
+                        150.0,
+                    )
+                })
+            })
+            .collect();
+        hs.into_iter().map(|h| h.join().expect("run")).collect()
+    });
+    let tab = table(&runs);
+    eprintln!("{tab}");
+    for r in &runs {
+        assert!(
+            r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
+            "R8 {}\n{tab}",
+            r.label
+        );
+        assert!(r.touchdown && !r.crashed, "R4 {}\n{tab}", r.label);
+    }
+}
+
 /// R10: 0.5 s delay with 0.1 s uniform jitter and 10 % / 30 % loss: in light turbulence it still
 /// reaches the platform without a crash, at most two retries, passive (the touchdown sink is the
 /// turbulence's, as in R4); in still air it lands within every limit.
