@@ -1,0 +1,344 @@
+"""Monte Carlo and parameter sweeps of the landing, on this machine or on a Dask cluster.
+
+Usage:
+  .venv/bin/python scripts/sweep.py --grid delay=0.1:0.9:0.1 --grid tdpa_on=true,false --seeds 5 \\
+      --ssv fmus/landing/fig9.ssv --out out/sweep.csv [--jobs N | --dask ADDRESS | --dask local:N]
+
+Each run is one `landing-master` process on `fmus/Landing.ssp` (TDPAs first in the Gauss-Seidel
+order, stop on `ugv.landed` / `ugv.crashed`), one task per batch of runs, single-threaded inside: the
+parallelism is across runs. The result is one CSV row per run (its parameters, seeds, landing
+summary and wall time) and a table per grid point (landed fraction, landing time, touchdown sink,
+retries, smallest passivity margin) printed at the end.
+
+Parameter spaces (`--grid NAME=SPEC`, repeatable, full factorial):
+  SPEC   `a,b,c` (a list), `start:stop:step` (stop included) or `linspace:a:b:n`;
+  NAME   `instance.variable`, or an alias that sets both sides of the link or both TDPAs:
+         delay, jitter, loss (link_ag and link_ga), tdpa_on (tdpa_a and tdpa_g),
+         turbulence (aircraft.turbulence), port (tdpa_a and tdpa_g).
+`--seeds N` repeats every grid point with N replicates. Each run's seeds (aircraft.turb_seed,
+link_ag.seed, link_ga.seed) are derived from a hash of its parameter record and replicate index, so a
+run can be repeated or retried exactly, and adding a grid value does not change the other runs.
+
+Resume: with `--resume` the runs whose run_id is already in the output CSV are skipped (the CSV is
+the manifest); rows are appended as runs finish. `--dry-run` only lists the runs.
+
+Dask: `--dask tcp://scheduler:8786` sends the batches to an existing cluster; `--dask local:N` starts
+a LocalCluster of N single-threaded worker processes. The workers run the master binary and read the
+system at the same absolute paths as here, so a remote cluster needs this checkout (built and
+packaged) at the same path on every worker host, e.g. on a shared file system. Failed batches are
+retried twice (a run is deterministic, so a retry only helps against a lost worker).
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import hashlib
+import itertools
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SYSTEM = ROOT / "fmus" / "Landing.ssp"
+ORDER = "tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv"
+ALIASES = {
+    "delay": ["link_ag.delay", "link_ga.delay"],
+    "jitter": ["link_ag.jitter", "link_ga.jitter"],
+    "loss": ["link_ag.loss", "link_ga.loss"],
+    "tdpa_on": ["tdpa_a.tdpa_on", "tdpa_g.tdpa_on"],
+    "port": ["tdpa_a.port", "tdpa_g.port"],
+    "turbulence": ["aircraft.turbulence"],
+}
+SEED_VARS = ["aircraft.turb_seed", "link_ag.seed", "link_ga.seed"]
+RESULT_FIELDS = ["status", "landed", "crashed", "landing_time", "touchdown_time", "retries", "dx_td", "dy_td",
+                 "dvz_td", "dvxy_td", "pc_active_fraction_a", "pc_active_fraction_g", "min_margin_a",
+                 "min_margin_g", "end_time", "wall_s", "error"]
+
+
+def master_path():
+    return pathlib.Path(os.environ.get("LANDING_MASTER", ROOT / "target" / "release" / "landing-master"))
+
+
+def parse_spec(spec):
+    """Values of one grid dimension, as strings ready for --set."""
+    if spec.startswith("linspace:"):
+        a, b, n = spec.split(":")[1:]
+        a, b, n = float(a), float(b), int(n)
+        if n < 1:
+            raise ValueError(f"linspace needs n >= 1: {spec}")
+        return [repr(a + (b - a) * k / (n - 1)) if n > 1 else repr(a) for k in range(n)]
+    if spec.count(":") == 2 and "," not in spec:
+        a, b, h = (float(x) for x in spec.split(":"))
+        if not (h > 0 and b >= a):
+            raise ValueError(f"start:stop:step needs step > 0 and stop >= start: {spec}")
+        n = int(math.floor((b - a) / h + 1e-9)) + 1
+        return [repr(round(a + k * h, 12)) for k in range(n)]
+    values = [v.strip() for v in spec.split(",") if v.strip()]
+    if not values:
+        raise ValueError(f"empty value list: {spec!r}")
+    return values
+
+
+def parse_grid(items):
+    dims = []
+    for item in items:
+        name, sep, spec = item.partition("=")
+        if not sep or not name:
+            raise ValueError(f"--grid expects NAME=SPEC, got {item!r}")
+        if name not in ALIASES and "." not in name:
+            raise ValueError(f"--grid {name}: not instance.variable nor one of {', '.join(ALIASES)}")
+        dims.append((name, parse_spec(spec)))
+    return dims
+
+
+def run_id(params, replicate):
+    text = json.dumps([sorted(params.items()), replicate])
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def seeds_of(rid):
+    """Three positive 31-bit seeds derived from the run id."""
+    h = hashlib.sha256(("seeds" + rid).encode()).digest()
+    return [1 + int.from_bytes(h[4 * k:4 * k + 4], "little") % (2**31 - 2) for k in range(3)]
+
+
+def make_runs(dims, n_seeds):
+    runs = []
+    names = [n for n, _ in dims]
+    for combo in itertools.product(*[vals for _, vals in dims]) if dims else [()]:
+        params = dict(zip(names, combo))
+        for rep in range(n_seeds):
+            rid = run_id(params, rep)
+            runs.append({"run_id": rid, "replicate": rep, "params": params, "seeds": seeds_of(rid)})
+    return runs
+
+
+def master_args(run, opts):
+    """The master's command line of one run."""
+    args = [str(opts["master"]), str(opts["system"]), "--order", ORDER, "--stop-time", str(opts["stop_time"]),
+            "--stop-when", "ugv.landed", "--stop-when", "ugv.crashed"]
+    for f in opts["ssv"]:
+        args += ["--ssv", str(f)]
+    for s in opts["sets"]:
+        args += ["--set", s]
+    for var, seed in zip(SEED_VARS, run["seeds"]):
+        args += ["--set", f"{var}={seed}"]
+    for name, value in run["params"].items():
+        for target in ALIASES.get(name, [name]):
+            args += ["--set", f"{target}={value}"]
+    return args
+
+
+def run_batch(batch, opts):
+    """Run a batch of runs one after the other; returns one result dict per run (never raises for a
+    failed run: its row says status=error and why)."""
+    out = []
+    with tempfile.TemporaryDirectory(prefix="sweep-") as tmp:
+        for run in batch:
+            summary = pathlib.Path(tmp) / f"{run['run_id']}.json"
+            t0 = time.perf_counter()
+            proc = subprocess.run(master_args(run, opts) + ["--summary-json", str(summary)],
+                                  capture_output=True, text=True, cwd=opts["root"])
+            wall = time.perf_counter() - t0
+            row = {"status": "ok", "wall_s": round(wall, 4), "error": ""}
+            try:
+                s = json.loads(summary.read_text())
+            except (OSError, ValueError):
+                s = {}
+            if proc.returncode != 0:
+                row["status"] = "error"
+                row["error"] = (s.get("error") or proc.stderr.strip().splitlines()[-1:] or ["exit %d" % proc.returncode])
+                row["error"] = row["error"] if isinstance(row["error"], str) else " ".join(row["error"])
+            landing = s.get("domain", {}).get("landing", {})
+            for k in RESULT_FIELDS:
+                if k in landing:
+                    row[k] = landing[k]
+            row["end_time"] = s.get("end_time", "")
+            out.append((run, row))
+    return out
+
+
+def batches(runs, size):
+    return [runs[i:i + size] for i in range(0, len(runs), size)]
+
+
+def read_done(path):
+    if not path.exists():
+        return set()
+    with path.open() as f:
+        return {r["run_id"] for r in csv.DictReader(f) if r.get("status") == "ok"}
+
+
+def aggregate(rows, names):
+    """Per grid point: n, landed fraction, mean landing time, mean / max sink, max retries, min margins."""
+    groups = {}
+    for r in rows:
+        groups.setdefault(tuple(r[n] for n in names), []).append(r)
+
+    def num(r, k):
+        try:
+            v = float(r.get(k, ""))
+            return v if math.isfinite(v) else None
+        except (TypeError, ValueError):
+            return None
+
+    table = []
+    for key in sorted(groups, key=lambda k: [(float(x) if _is_number(x) else x) for x in k]):
+        g = [r for r in groups[key] if r["status"] == "ok"]
+        landed = [r for r in g if str(r.get("landed")) in ("True", "true", "1")]
+        t = [num(r, "landing_time") for r in landed if num(r, "landing_time") is not None]
+        sink = [num(r, "dvz_td") for r in g if num(r, "dvz_td") is not None]
+        retries = [num(r, "retries") for r in g if num(r, "retries") is not None]
+        margins = [m for r in g for m in (num(r, "min_margin_a"), num(r, "min_margin_g")) if m is not None]
+        table.append({
+            **dict(zip(names, key)),
+            "runs": len(groups[key]),
+            "errors": len(groups[key]) - len(g),
+            "landed": f"{len(landed)}/{len(g)}",
+            "t_land_mean": round(sum(t) / len(t), 2) if t else "",
+            "sink_mean": round(sum(sink) / len(sink), 3) if sink else "",
+            "sink_max": round(max(sink), 3) if sink else "",
+            "retries_max": int(max(retries)) if retries else "",
+            "min_margin": f"{min(margins):.3g}" if margins else "",
+        })
+    return table
+
+
+def _is_number(x):
+    try:
+        float(x)
+        return True
+    except ValueError:
+        return False
+
+
+def print_table(table, file=sys.stdout):
+    if not table:
+        return
+    cols = list(table[0])
+    print("| " + " | ".join(cols) + " |", file=file)
+    print("|" + "---|" * len(cols), file=file)
+    for row in table:
+        print("| " + " | ".join(str(row[c]) for c in cols) + " |", file=file)
+
+
+def execute(todo, opts, n_jobs, dask_address, batch_size, on_result):
+    """Run the batches locally (n_jobs processes) or on Dask; call on_result(run, row) as they finish."""
+    work = batches(todo, batch_size)
+    if dask_address is None:
+        with cf.ThreadPoolExecutor(max_workers=n_jobs) as pool:  # each thread waits on one master process
+            for fut in cf.as_completed([pool.submit(run_batch, b, opts) for b in work]):
+                for run, row in fut.result():
+                    on_result(run, row)
+        return
+    import cloudpickle
+    from distributed import Client, LocalCluster, as_completed
+
+    # The task function travels by value, so the workers need this checkout's files, not this module
+    # (functions of __main__ are pickled by value anyway; an imported sweep module must be registered).
+    if __name__ != "__main__" and __name__ in sys.modules:
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    cluster = None
+    if dask_address.startswith("local:"):
+        cluster = LocalCluster(n_workers=int(dask_address.split(":", 1)[1]), threads_per_worker=1,
+                               processes=True, dashboard_address=None)
+        client = Client(cluster)
+    else:
+        client = Client(dask_address)
+    try:
+        futures = client.map(run_batch, work, opts=opts, retries=2, pure=False)
+        for fut in as_completed(futures):
+            for run, row in fut.result():
+                on_result(run, row)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("--grid", action="append", default=[], metavar="NAME=SPEC")
+    ap.add_argument("--seeds", type=int, default=1, help="replicates per grid point (default 1)")
+    ap.add_argument("--ssv", action="append", default=[], type=pathlib.Path, help="parameter set, repeatable")
+    ap.add_argument("--set", action="append", default=[], dest="sets", metavar="INST.VAR=VALUE",
+                    help="fixed override for every run, repeatable")
+    ap.add_argument("--stop-time", type=float, default=150.0)
+    ap.add_argument("--system", type=pathlib.Path, default=SYSTEM)
+    ap.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "sweep.csv")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="local processes (default: cores)")
+    ap.add_argument("--dask", metavar="ADDRESS", help="tcp://host:port of a Dask scheduler, or local:N")
+    ap.add_argument("--batch", type=int, default=4, help="runs per task (default 4, about 1-3 s)")
+    ap.add_argument("--resume", action="store_true", help="skip the runs already in --out")
+    ap.add_argument("--dry-run", action="store_true", help="list the runs and exit")
+    a = ap.parse_args(argv)
+
+    try:
+        dims = parse_grid(a.grid)
+    except ValueError as e:
+        ap.error(str(e))
+    if a.seeds < 1 or a.jobs < 1 or a.batch < 1:
+        ap.error("--seeds, --jobs and --batch must be >= 1")
+    for f in a.ssv:
+        if not f.exists():
+            ap.error(f"--ssv {f}: no such file")
+    runs = make_runs(dims, a.seeds)
+    names = [n for n, _ in dims]
+    if a.dry_run:
+        for r in runs:
+            print(r["run_id"], r["replicate"], json.dumps(r["params"]), r["seeds"])
+        print(f"{len(runs)} runs")
+        return 0
+    master = master_path()
+    if not master.exists():
+        sys.exit(f"{master} not found: build it (cargo build --release -p landing-master) or set LANDING_MASTER")
+    if not a.system.exists():
+        sys.exit(f"{a.system} not found: run scripts/package")
+    opts = {"master": str(master.resolve()), "system": str(a.system.resolve()), "root": str(ROOT),
+            "stop_time": a.stop_time, "ssv": [str(f.resolve()) for f in a.ssv], "sets": a.sets}
+
+    done = read_done(a.out) if a.resume else set()
+    todo = [r for r in runs if r["run_id"] not in done]
+    a.out.parent.mkdir(parents=True, exist_ok=True)
+    fields = ["run_id", "replicate", *names, *SEED_VARS, *RESULT_FIELDS]
+    append = a.resume and a.out.exists()
+    rows = []
+    if append:
+        with a.out.open() as f:
+            rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
+        # Rewrite the manifest without the failed rows: they run again.
+        with a.out.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
+    t0 = time.perf_counter()
+    with a.out.open("a" if append else "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        if not append:
+            w.writeheader()
+
+        def on_result(run, res):
+            row = {"run_id": run["run_id"], "replicate": run["replicate"], **run["params"],
+                   **dict(zip(SEED_VARS, run["seeds"])), **res}
+            w.writerow(row)
+            f.flush()
+            rows.append({k: str(v) for k, v in row.items()})
+
+        execute(todo, opts, a.jobs, a.dask, a.batch, on_result)
+    wall = time.perf_counter() - t0
+    n_err = sum(1 for r in rows if r.get("status") != "ok")
+    print(f"{len(todo)} runs in {wall:.1f} s ({len(runs) - len(todo)} already done), {n_err} failed; rows in {a.out}")
+    print_table(aggregate(rows, names))
+    for r in rows:
+        if r.get("status") != "ok":
+            print(f"failed: {r['run_id']} {r.get('error', '')}", file=sys.stderr)
+    return 1 if n_err else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
