@@ -142,22 +142,30 @@ fn delay_sets(t: f64, on: bool) -> Vec<String> {
     ]
 }
 
-/// The Fig. 9 sweep over `DELAYS` with `extra` overrides, one thread per run.
-fn sweep_with(on: bool, extra: &[&str]) -> Vec<Run> {
+/// Run every `(label, parameter sets, overrides)` of the Fig. 9 start for 150 s, one thread per run.
+fn run_all(specs: Vec<(String, &'static [&'static str], Vec<String>)>) -> Vec<Run> {
     std::thread::scope(|sc| {
-        let hs: Vec<_> = DELAYS
+        let hs: Vec<_> = specs
             .iter()
-            .map(|&t| {
-                sc.spawn(move || {
-                    let label = format!("T = {t} s, TDPA {}", if on { "on" } else { "off" });
-                    let mut sets = delay_sets(t, on);
-                    sets.extend(extra.iter().map(|e| e.to_string()));
-                    run(&label, &["fig9.ssv"], &sets, None, 150.0)
-                })
-            })
+            .map(|(label, ssvs, sets)| sc.spawn(move || run(label, ssvs, sets, None, 150.0)))
             .collect();
         hs.into_iter().map(|h| h.join().expect("run")).collect()
     })
+}
+
+/// The Fig. 9 sweep over `DELAYS` with `extra` overrides, one thread per run.
+fn sweep_with(on: bool, extra: &[&str]) -> Vec<Run> {
+    run_all(
+        DELAYS
+            .iter()
+            .map(|&t| {
+                let label = format!("T = {t} s, TDPA {}", if on { "on" } else { "off" });
+                let mut sets = delay_sets(t, on);
+                sets.extend(extra.iter().map(|e| e.to_string()));
+                (label, &["fig9.ssv"][..], sets)
+            })
+            .collect(),
+    )
 }
 
 /// The Fig. 9 sweep (cached: several tests read it).
@@ -323,25 +331,17 @@ fn passivity_holds_in_the_turbulence_seeds_where_thrust_limits_act() {
         (0.3, 2137240795),
         (0.6, 1209486839),
     ];
-    let runs: Vec<Run> = std::thread::scope(|sc| {
-        let hs: Vec<_> = cases
+    let runs = run_all(
+        cases
             .iter()
             .map(|&(d, seed)| {
-                sc.spawn(move || {
-                    let mut sets = delay_sets(d, true);
-                    sets.push(format!("aircraft.turb_seed={seed}"));
-                    run(
-                        &format!("T = {d} s, turbulence seed {seed}"),
-                        &["fig9.ssv"],
-                        &sets,
-                        None,
-                        150.0,
-                    )
-                })
+                let mut sets = delay_sets(d, true);
+                sets.push(format!("aircraft.turb_seed={seed}"));
+                let label = format!("T = {d} s, turbulence seed {seed}");
+                (label, &["fig9.ssv"][..], sets)
             })
-            .collect();
-        hs.into_iter().map(|h| h.join().expect("run")).collect()
-    });
+            .collect(),
+    );
     let tab = table(&runs);
     eprintln!("{tab}");
     for r in &runs {
@@ -363,34 +363,26 @@ fn jitter_and_loss_still_reach_the_platform_with_tdpa() {
         .iter()
         .flat_map(|&p| [(p, true), (p, false)])
         .collect();
-    let runs: Vec<Run> = std::thread::scope(|sc| {
-        let hs: Vec<_> = cases
+    let runs = run_all(
+        cases
             .iter()
             .map(|&(p, turbulent)| {
-                sc.spawn(move || {
-                    let mut sets = delay_sets(0.5, true);
-                    sets.push(format!("link_ag.loss={p}"));
-                    sets.push(format!("link_ga.loss={p}"));
-                    if !turbulent {
-                        sets.push("aircraft.turbulence=0".into());
-                    }
-                    let air = if turbulent {
-                        "light turbulence"
-                    } else {
-                        "still air"
-                    };
-                    run(
-                        &format!("loss {p}, {air}"),
-                        &["fig9.ssv", "robust.ssv"],
-                        &sets,
-                        None,
-                        150.0,
-                    )
-                })
+                let mut sets = delay_sets(0.5, true);
+                sets.push(format!("link_ag.loss={p}"));
+                sets.push(format!("link_ga.loss={p}"));
+                if !turbulent {
+                    sets.push("aircraft.turbulence=0".into());
+                }
+                let air = if turbulent {
+                    "light turbulence"
+                } else {
+                    "still air"
+                };
+                let label = format!("loss {p}, {air}");
+                (label, &["fig9.ssv", "robust.ssv"][..], sets)
             })
-            .collect();
-        hs.into_iter().map(|h| h.join().expect("run")).collect()
-    });
+            .collect(),
+    );
     let tab = table(&runs);
     eprintln!("{tab}");
     for (r, &(_, turbulent)) in runs.iter().zip(&cases) {
