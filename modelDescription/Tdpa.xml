@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{d7e4830c-42bf-8351-9e66-73cff2a119ca}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{57c6f231-1ba5-845f-9869-5746ad4f3385}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -235,7 +235,7 @@
     <ScalarVariable name="df_dV" valueReference="60" description="Slope of the effort line with respect to V_k_des (aircraft: dT_line_dV)" causality="input" variability="continuous">
       <Real unit="N.s/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_dh" valueReference="61" description="Slope of the effort with respect to h_des (aircraft: dT_cmd_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
+    <ScalarVariable name="df_dh" valueReference="61" description="Slope of the effort line with respect to h_des (aircraft: dT_line_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="f_lat" valueReference="62" description="Lateral effort at the held course command" causality="input" variability="continuous">

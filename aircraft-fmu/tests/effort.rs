@@ -141,6 +141,7 @@ fn thrust_slope_with_respect_to_the_height_command_matches_finite_differences() 
         i.set("h_des", 15.3);
     });
     let mut worst: f64 = 0.0;
+    let mut worst_line: f64 = 0.0;
     let mut checked = 0;
     for k in 0..40 {
         assert_eq!(inst.do_step(2.0 + k as f64 * H, H), Status::Ok);
@@ -153,7 +154,19 @@ fn thrust_slope_with_respect_to_the_height_command_matches_finite_differences() 
             worst = worst.max(((fd_h - slope) / slope).abs());
             checked += 1;
         }
+        // The clamped line and its bounds move with h_des by their published slopes.
+        for (out, slope_name) in [
+            ("T_line", "dT_line_dh"),
+            ("T_cmd_lo", "dT_cmd_lo_dh"),
+            ("T_cmd_hi", "dT_cmd_hi_dh"),
+        ] {
+            let s = inst.get(slope_name);
+            let fd_s = fd(&mut inst, "h_des", out, 1e-3);
+            worst_line = worst_line.max((fd_s - s).abs() / s.abs().max(1.0));
+        }
     }
+    println!("T_line, T_cmd_lo, T_cmd_hi h_des slopes: worst error {worst_line:.2e}");
+    assert!(worst_line < 1e-7, "{worst_line}");
     println!("dT_cmd_dh worst relative error {worst:.2e} over {checked} points");
     assert!(checked >= 5, "{checked}");
     assert!(worst < 1e-7, "{worst}");

@@ -58,7 +58,7 @@ pub struct Inputs {
     pub phi: f64,
     pub f: f64,
     pub df_dv: f64,
-    /// Slope of the effort with respect to the height command (aircraft: dT_cmd_dh), N/m.
+    /// Slope of the effort line with respect to the height command (aircraft: dT_line_dh), N/m.
     pub df_dh: f64,
     /// Bounds of the effort over all speed commands (aircraft: T_cmd_lo, T_cmd_hi), N.
     pub f_min: f64,
@@ -319,13 +319,17 @@ impl Tdpa {
     }
 
     fn effort_model(&self) -> EffortModel {
+        // The bounds move with h_des by their own slopes (exact while no limit changes in the step); two
+        // different slopes can cross them over a height step, and then the effort is the one value left.
+        let dh = self.y.h_des - self.s.h_sent;
+        let f_min = self.u.f_min - self.trim() + self.u.df_min_dh * dh;
+        let f_max = (self.u.f_max - self.trim() + self.u.df_max_dh * dh).max(f_min);
         EffortModel {
             // The effort at the held speed command and at the height command about to be sent: the
             // state machine has already moved h_des in this step (exact for an effort affine in h_des).
             f: self.u.f - self.trim() + self.u.df_dh * (self.y.h_des - self.s.h_sent),
-            // The bounds move with h_des by their own slopes (exact while no limit changes in the step).
-            f_min: self.u.f_min - self.trim() + self.u.df_min_dh * (self.y.h_des - self.s.h_sent),
-            f_max: self.u.f_max - self.trim() + self.u.df_max_dh * (self.y.h_des - self.s.h_sent),
+            f_min,
+            f_max,
             df_dv: self.u.df_dv,
             v_held: self.s.v_sent,
             f_lat: self.u.f_lat,
@@ -676,7 +680,7 @@ impl Model for Tdpa {
         .start(0.0);
         t.real_input(
             "df_dh",
-            "Slope of the effort with respect to h_des (aircraft: dT_cmd_dh; the landing state machine moves h_des in the same step as the speed command)",
+            "Slope of the effort line with respect to h_des (aircraft: dT_line_dh; the landing state machine moves h_des in the same step as the speed command)",
             |m| m.u.df_dh,
             |m, v| m.u.df_dh = v,
         )

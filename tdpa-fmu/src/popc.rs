@@ -12,14 +12,16 @@
 //!   produce) never exceeds the energy that entered it.
 //!
 //! The PC is "exact" (5.8 finding 3): it does not use the effort of the unmodified command nor last
-//! step's effort, but the vehicle's affine effort model, so the effort it assumes for its modified
+//! step's effort, but the vehicle's effort model (a clamped line), so the effort it assumes for its modified
 //! command is the effort the vehicle will apply. It moves the command from the unmodified command û
 //! towards the centre m of the feasible set {P <= c} (see [`choose_path`]): m is the midpoint between
 //! the command of zero modelled effort u_0 and the command of zero flow v_land e_x. On the scalar port
 //! this ends exactly where the paper's admittance PC v = v̂ - β f (eqs. 14-16) ends when f is the effort
 //! of the modified command: f = λ f̂, v = λ v̂ + (1 - λ) v_0, β = (1 - λ)/(b λ), λ the largest root of
-//! the quadratic of 5.8. With a zero effort slope (a vehicle limit is active) the path goes to the zero
-//! flow, v = λ v̂ with a constant effort: eq. 16 literally, β = -W/(ΔT f^2).
+//! the quadratic of 5.8 (while the modified command stays on the unclamped part of the line). Without a
+//! zero-effort command strictly inside the effort bounds (a zero slope, or a bound above zero, e.g. a
+//! minimum thrust) the path goes to the zero flow, v = λ v̂: with a constant effort that is eq. 16
+//! literally, β = -W/(ΔT f^2).
 //!
 //! Along the path it takes the point nearest û whose power P satisfies ΔT max(P, 0) <= max(W_avail, 0),
 //! W_avail = E_in,received - E_out,sent(k - 1): a scan from û brackets the crossing, a safeguarded
@@ -161,8 +163,10 @@ impl Path {
 /// towards m is therefore the smallest modification that reaches the boundary P = c for a disk, and on
 /// the scalar port it ends at exactly the command of the admittance PC v = v̂ - β f with the effort of
 /// the modified command (5.8 finding 3: f = λ f̂, v = λ v̂ + (1 - λ) v_0), since both hit the same end of
-/// the feasible interval. Without a zero-effort command (slope 0: a vehicle limit is active, f does not
-/// depend on the command) the path goes to w, i.e. v = λ v̂ with a constant effort: eq. 16 literally.
+/// the feasible interval. With the effort clamped to [f_min, f_max] the sign argument still holds: f(m)
+/// has the sign of m - u_0 and the flow at m the opposite one, so P(m) <= 0. Without a zero-effort
+/// command strictly inside the bounds (slope 0, or a bound above zero) the path goes to w, i.e.
+/// v = λ v̂: with a constant effort that is eq. 16 literally.
 fn choose_path(
     kind: PortKind,
     m: &EffortModel,
@@ -453,6 +457,42 @@ mod tests {
         let o = pc_step(&mut a, &input(&m, 19.0, &s));
         assert!(o.p_hat < 0.0 && !o.active);
         assert!((a.e_out - 0.46).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_pc_meets_the_energy_target_with_a_clamped_effort() {
+        // W_prev = 0.2 J available, unmodified command 25 m/s (flow 5 m/s).
+        let s = PcSettings::default();
+        let dt = 0.01;
+        for (f_min, f_max, label) in [
+            // A minimum effort above zero: no zero-effort command, the path scales the flow.
+            (8.0, 1e12, "bounded below by 8 N"),
+            // The line is clamped between the unmodified command and the path's end.
+            (-1e12, 30.0, "bounded above by 30 N"),
+            (5.0, 25.0, "both bounds"),
+        ] {
+            let m = EffortModel {
+                f_min,
+                f_max,
+                ..model(12.0, 5.5)
+            };
+            let mut a = Accounts {
+                e_in_r: 0.2,
+                ..Default::default()
+            };
+            let o = pc_step(&mut a, &input(&m, 25.0, &s));
+            assert!(o.active && !o.incomplete, "{label}: {o:?}");
+            // The effort the modified command produces is the clamped one, and its energy fits.
+            assert!(dt * o.p_sent.max(0.0) <= 0.2, "{label}: {}", dt * o.p_sent);
+            assert!(
+                (o.p_sent - m.long(o.v) * (o.v - 20.0)).abs() < 1e-9,
+                "{label}: p_sent {} vs f v {}",
+                o.p_sent,
+                m.long(o.v) * (o.v - 20.0)
+            );
+            // The smallest modification: it uses the energy that is there (not stopping far short).
+            assert!(dt * o.p_sent > 0.2 - 1e-9, "{label}: {}", dt * o.p_sent);
+        }
     }
 
     #[test]

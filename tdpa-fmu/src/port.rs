@@ -49,9 +49,10 @@ pub fn wrap_pi(a: f64) -> f64 {
     r
 }
 
-/// The vehicle's affine effort model for the present step, as published by the vehicle FMU (reference
-/// 5.8 finding 3): the effort that a command (V', chi') will produce at the present state is
-///   f(V')       = f + df_dV (V' - V_held),
+/// The vehicle's effort model for the present step, as published by the vehicle FMU (reference 5.8
+/// finding 3): the effort that a command (V', chi') will produce at the present state is
+///   f(V')       = clamp(f + df_dV (V' - V_held), f_min, f_max)   (a clamped line; affine for the ground
+///                 vehicle, whose bounds are absent; TECS's thrust for the aircraft),
 ///   f_lat(chi') = f_lat + df_lat_dchi (chi' - chi_held),
 /// with (V_held, chi_held) the command this FMU sent at the previous step (the one the vehicle holds).
 /// The 2-D effort vector is f e_t(chi_act) + f_lat e_n(chi_act), with chi_act the vehicle's actual
