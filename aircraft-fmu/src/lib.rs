@@ -30,7 +30,7 @@
 //! new command `V'` can therefore predict the thrust command of the first internal step of the next
 //! `fmi2DoStep` as `T_cmd + dT_cmd_dV (V' - V_k_des)` as long as no limit changes between the two commands,
 //! and over the whole range as `clamp(T_line + dT_line_dV (V' - V_k_des), T_cmd_lo, T_cmd_hi)` (the speed
-//! path's limits compose to one clamped line, [`tecs::TecsOut::t_line`]); `T_cmd_applied` reports the thrust command actually
+//! path's limits compose to one clamped line, [`tecs::EffortLine`]); `T_cmd_applied` reports the thrust command actually
 //! used in the first internal step of the last `fmi2DoStep` (or after the last input write). Likewise `F_lat_cmd` (commanded
 //! lateral force `m a_lat`) and `dF_lat_dchi` for the course command.
 //!
@@ -155,6 +155,10 @@ pub struct Aircraft {
     law: Law,
     law_dt: f64,
     law_stale: bool,
+    /// The effort line of the present law, computed on the first read after the law changed (the layer
+    /// reads every output after each communication step; the internal steps never need it).
+    #[serde(skip)]
+    line_cache: std::cell::Cell<Option<tecs::EffortLine>>,
     inputs_written: bool,
     initialized: bool,
     t_cmd_applied: f64,
@@ -390,11 +394,29 @@ impl Aircraft {
         law.r = x[ix::R];
         self.law_dt = dt;
         self.law_stale = false;
+        self.line_cache.set(None);
     }
 
     fn refresh_law(&mut self, dt: f64) {
         let (v, c, h) = (self.u.v_k_des, self.u.chi_des, self.u.h_des);
         self.evaluate_law(dt, v, c, h);
+    }
+
+    /// The thrust command over the whole range of speed commands (effort-model outputs, computed on read).
+    fn effort_line(&self) -> tecs::EffortLine {
+        if let Some(l) = self.line_cache.get() {
+            return l;
+        }
+        let l = tecs::effort_line(
+            &self.p.tecs,
+            &self.tecs,
+            &self.law.tecs,
+            &self.law.meas,
+            self.u.v_k_des,
+            self.p.thrust_hold,
+        );
+        self.line_cache.set(Some(l));
+        l
     }
 
     fn mark_inputs(&mut self) {
@@ -576,43 +598,43 @@ impl Model for Aircraft {
         t.real_output(
             "T_line",
             "Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V') = clamp(T_line + dT_line_dV (V' - V_k_des), T_cmd_lo, T_cmd_hi) exactly",
-            |m| m.law.tecs.t_line,
+            |m| m.effort_line().t_line,
         )
         .unit("N");
         t.real_output(
             "dT_line_dV",
             "Slope of T_line with respect to V_k_des",
-            |m| m.law.tecs.dt_line_dv,
+            |m| m.effort_line().dt_line_dv,
         )
         .unit("N.s/m");
         t.real_output(
             "T_cmd_lo",
             "Thrust command of the lowest speed command at the present state (lower bound of T_cmd over V_k_des)",
-            |m| m.law.tecs.t_cmd_lo,
+            |m| m.effort_line().t_cmd_lo,
         )
         .unit("N");
         t.real_output(
             "T_cmd_hi",
             "Thrust command of the highest speed command at the present state (upper bound of T_cmd over V_k_des)",
-            |m| m.law.tecs.t_cmd_hi,
+            |m| m.effort_line().t_cmd_hi,
         )
         .unit("N");
         t.real_output(
             "dT_line_dh",
             "Slope of T_line with respect to h_des (0 while a height-rate limit acts)",
-            |m| m.law.tecs.dt_line_dh,
+            |m| m.effort_line().dt_line_dh,
         )
         .unit("N/m");
         t.real_output(
             "dT_cmd_lo_dh",
             "Slope of T_cmd_lo with respect to h_des",
-            |m| m.law.tecs.dt_lo_dh,
+            |m| m.effort_line().dt_lo_dh,
         )
         .unit("N/m");
         t.real_output(
             "dT_cmd_hi_dh",
             "Slope of T_cmd_hi with respect to h_des",
-            |m| m.law.tecs.dt_hi_dh,
+            |m| m.effort_line().dt_hi_dh,
         )
         .unit("N/m");
         t.real_output(

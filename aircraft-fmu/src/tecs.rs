@@ -187,22 +187,8 @@ pub struct TecsOut {
     /// machine moves `h_des` in the same step as the speed command, and the passivity controller must
     /// know the effort of both changes.
     pub dt_cmd_dh: f64,
-    /// The thrust command as a function of the speed command over its whole range, exactly:
-    /// `t_cmd(V') = clamp(t_line + dt_line_dv (V' - V_k_des), t_cmd_lo, t_cmd_hi)`. Every limit on the
-    /// speed path (envelope, `V_dot_sp`, `STE_dot_sp`, thrust) is an increasing affine map followed by a
-    /// clamp, and such a composition is one line clamped to its values at the two ends (`t_line` is the
-    /// law with those limits removed, `t_cmd_lo` / `t_cmd_hi` the law at `V' = -inf` / `+inf`). N, N/(m/s).
-    pub t_line: f64,
-    pub dt_line_dv: f64,
-    pub t_cmd_lo: f64,
-    pub t_cmd_hi: f64,
-    /// Slope of `t_line` with respect to `h_des` (0 while a height-rate limit acts), N/m.
-    pub dt_line_dh: f64,
-    /// Slopes of `t_cmd_lo` and `t_cmd_hi` with respect to `h_des`, N/m: a bound set by the speed
-    /// envelope or the `V_dot_sp` limit moves with the height command like the line; one set by the
-    /// `STE_dot_sp` or thrust limit does not.
-    pub dt_lo_dh: f64,
-    pub dt_hi_dh: f64,
+    /// A height-rate limit acts (h_ref_dot or h_dot_sp clamped): the thrust does not move with h_des.
+    pub h_active: bool,
     pub theta_sp_unc: f64,
     pub theta_sp: f64,
     pub delta_e: f64,
@@ -268,11 +254,8 @@ pub fn evaluate(
     let t_ff = m.trim.thrust + m.trim.d_ind * tan2;
     let k_e = m.mass * inv_vk; // N per (m^2/s^3)
     let inv_k_e = vk * m.inv_mass;
-    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh, line) = match thrust_hold {
-        Some(th) => {
-            let tc = th.clamp(m.t_min, m.t_max);
-            (th, th, tc, 0.0, 0.0, [tc, 0.0, tc, tc, 0.0, 0.0, 0.0])
-        }
+    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh) = match thrust_hold {
+        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0, 0.0),
         None => {
             let t_unc =
                 t_ff + k_e * (ste_dot_sp + p.thr_damp * (ste_dot_sp - ste_dot_est)) + s.i_thr;
@@ -293,37 +276,7 @@ pub fn evaluate(
             } else {
                 (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
             };
-            // The whole thrust-of-command function (see `TecsOut::t_line`): the law at the two ends of
-            // the envelope (anything beyond it gives the same), and the law without the speed-path limits.
-            let slope_line_h = if h_active {
-                0.0
-            } else {
-                (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
-            };
-            // (thrust, its slope in h_des) at one end of the envelope: a bound set by the envelope or
-            // the V_dot_sp limit moves with h_des like the line, one set by STE_dot_sp or thrust does not.
-            let thrust_at = |v_env: f64| {
-                let v_sp = r * v_lo + (1.0 - r) * v_env;
-                let v_dot = ((v_sp - m.v_k) * p.inv_tas_tc)
-                    .clamp(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
-                let ste_u = spe_dot_sp + m.v_k * v_dot;
-                let ste = ste_u.clamp(ste_min, ste_max);
-                let t_u = t_ff + k_e * (ste + p.thr_damp * (ste - ste_dot_est)) + s.i_thr;
-                let t_b = r * m.t_max + (1.0 - r) * t_u;
-                let t_c = t_b.clamp(m.t_min, m.t_max);
-                let fixed = ste != ste_u || t_c != t_b;
-                (t_c, if fixed { 0.0 } else { slope_line_h })
-            };
-            let ste_line =
-                spe_dot_sp + m.v_k * ((r * v_lo + (1.0 - r) * v_k_des - m.v_k) * p.inv_tas_tc);
-            let t_line = r * m.t_max
-                + (1.0 - r)
-                    * (t_ff + k_e * (ste_line + p.thr_damp * (ste_line - ste_dot_est)) + s.i_thr);
-            let slope_line =
-                (1.0 - r) * (1.0 - r) * k_e * (1.0 + p.thr_damp) * m.v_k * p.inv_tas_tc;
-            let (lo, hi) = (thrust_at(v_lo), thrust_at(v_hi));
-            let line = [t_line, slope_line, lo.0, hi.0, slope_line_h, lo.1, hi.1];
-            (t_unc, t_blend, t_cmd, slope, slope_h, line)
+            (t_unc, t_blend, t_cmd, slope, slope_h)
         }
     };
 
@@ -373,13 +326,7 @@ pub fn evaluate(
         t_cmd,
         dt_cmd_dv,
         dt_cmd_dh,
-        t_line: line[0],
-        dt_line_dv: line[1],
-        t_cmd_lo: line[2],
-        t_cmd_hi: line[3],
-        dt_line_dh: line[4],
-        dt_lo_dh: line[5],
-        dt_hi_dh: line[6],
+        h_active,
         theta_sp_unc,
         theta_sp,
         delta_e,
@@ -431,6 +378,84 @@ pub fn update(
     s.theta_sp_prev = o.theta_sp;
     s.ste_dot_f += k_ste * (ste_dot_raw - s.ste_dot_f);
     s.v_dot_f += k_v * (v_dot_raw - s.v_dot_f);
+}
+
+/// The thrust command as a function of the speed command over its whole range, at the state `o` was
+/// evaluated at, exactly: `t_cmd(V') = clamp(t_line + dt_line_dv (V' - V_k_des), t_cmd_lo, t_cmd_hi)`.
+/// Every limit on the speed path (envelope, `V_dot_sp`, `STE_dot_sp`, thrust) is an increasing affine
+/// map followed by a clamp, and such a composition is one line clamped to its values at the two ends.
+/// Only the effort-model outputs need it, so it is computed on read, not in every internal step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EffortLine {
+    /// The law with the speed-path limits removed, at the held command, N; its slope, N/(m/s).
+    pub t_line: f64,
+    pub dt_line_dv: f64,
+    /// The law at the lowest and the highest speed command, N.
+    pub t_cmd_lo: f64,
+    pub t_cmd_hi: f64,
+    /// Slopes in `h_des`, N/m: the line's (0 while a height-rate limit acts), and the bounds' (a bound set
+    /// by the envelope or the `V_dot_sp` limit moves like the line, one set by `STE_dot_sp` or thrust not).
+    pub dt_line_dh: f64,
+    pub dt_lo_dh: f64,
+    pub dt_hi_dh: f64,
+}
+
+/// [`EffortLine`] of the law `o` = [`evaluate`]`(p, s, v_k_des, _, m, thrust_hold, _)`.
+pub fn effort_line(
+    p: &TecsParams,
+    s: &TecsState,
+    o: &TecsOut,
+    m: &TecsMeas,
+    v_k_des: f64,
+    thrust_hold: bool,
+) -> EffortLine {
+    if thrust_hold {
+        return EffortLine {
+            t_line: o.t_cmd,
+            t_cmd_lo: o.t_cmd,
+            t_cmd_hi: o.t_cmd,
+            ..Default::default()
+        };
+    }
+    let g = m.g;
+    let inv_vk = 1.0 / v_floor(m.v_k);
+    let k_e = m.mass * inv_vk;
+    let (ste_min, ste_max) = (-g * p.sink_min, g * p.clmb_max);
+    let r = o.underspeed;
+    let dv_w = m.v_k - m.v_a;
+    let (v_lo, v_hi) = (p.airspd_min + dv_w, p.airspd_max + dv_w);
+    let dt_line_dh = if o.h_active {
+        0.0
+    } else {
+        (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
+    };
+    // Steps 1-5 of the law at one end of the envelope (anything beyond it gives the same): the thrust
+    // and its slope in h_des.
+    let thrust_at = |v_env: f64| {
+        let v_sp = r * v_lo + (1.0 - r) * v_env;
+        let v_dot =
+            ((v_sp - m.v_k) * p.inv_tas_tc).clamp(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
+        let ste_u = o.spe_dot_sp + m.v_k * v_dot;
+        let ste = ste_u.clamp(ste_min, ste_max);
+        let t_u = o.t_ff + k_e * (ste + p.thr_damp * (ste - o.ste_dot_est)) + s.i_thr;
+        let t_b = r * m.t_max + (1.0 - r) * t_u;
+        let t_c = t_b.clamp(m.t_min, m.t_max);
+        let fixed = ste != ste_u || t_c != t_b;
+        (t_c, if fixed { 0.0 } else { dt_line_dh })
+    };
+    let ste_line = o.spe_dot_sp + m.v_k * ((r * v_lo + (1.0 - r) * v_k_des - m.v_k) * p.inv_tas_tc);
+    let (lo, hi) = (thrust_at(v_lo), thrust_at(v_hi));
+    EffortLine {
+        t_line: r * m.t_max
+            + (1.0 - r)
+                * (o.t_ff + k_e * (ste_line + p.thr_damp * (ste_line - o.ste_dot_est)) + s.i_thr),
+        dt_line_dv: (1.0 - r) * (1.0 - r) * k_e * (1.0 + p.thr_damp) * m.v_k * p.inv_tas_tc,
+        t_cmd_lo: lo.0,
+        t_cmd_hi: hi.0,
+        dt_line_dh,
+        dt_lo_dh: lo.1,
+        dt_hi_dh: hi.1,
+    }
 }
 
 #[cfg(test)]

@@ -327,7 +327,7 @@ impl Tdpa {
         EffortModel {
             // The effort at the held speed command and at the height command about to be sent: the
             // state machine has already moved h_des in this step (exact for an effort affine in h_des).
-            f: self.u.f - self.trim() + self.u.df_dh * (self.y.h_des - self.s.h_sent),
+            f: self.u.f - self.trim() + self.u.df_dh * dh,
             f_min,
             f_max,
             df_dv: self.u.df_dv,
