@@ -74,13 +74,13 @@ impl Default for LandingParams {
             h_app: 15.0,
             h_sync: 5.0,
             h_flare: 1.5,
-            r_sync: 10.0,
-            r_descent: 1.5,
-            v_descent: 1.0,
-            t_descent: 2.0,
-            descent_rate: 0.75,
-            r_abort: 3.0,
-            gate_x: 1.0,
+            r_sync: 100.0,
+            r_descent: 20.0,
+            v_descent: 100.0,
+            t_descent: 0.0,
+            descent_rate: 1.5,
+            r_abort: 30.0,
+            gate_x: 0.25,
             gate_y: 1.0,
             gate_v: 1.0,
             gate_phi: 10f64.to_radians(),
@@ -245,14 +245,16 @@ impl LandingSm {
             }
             Phase::Sync => {
                 self.h_des = toward(self.h_des, p.h_platform + p.h_sync, p.climb_rate, dt);
-                if d < p.r_descent && v < p.v_descent {
+                let close = d < p.r_descent && v < p.v_descent;
+                if close {
                     self.t_ok += dt;
                 } else {
                     self.t_ok = 0.0;
                 }
-                // Descend only once h_des has reached the sync height (not while still ramping down).
+                // Descend only once h_des has reached the sync height (not while still ramping down),
+                // and only while the condition holds now (t_descent = 0 must not skip it).
                 let at_sync = (self.h_des - (p.h_platform + p.h_sync)).abs() < 1e-9;
-                if self.t_ok >= p.t_descent && at_sync {
+                if close && self.t_ok >= p.t_descent && at_sync {
                     self.phase = Phase::Descent;
                 }
             }
@@ -538,6 +540,45 @@ mod tests {
 
     const DT: f64 = 0.01;
 
+    /// Thresholds the hand-computed sequences below are worked out for (a 1.5 m platform, a 10 m sync
+    /// radius, a 2 s dwell within 1.5 m and 1 m/s, 0.75 m/s descent, a 3 m abort radius, a 1 m gate,
+    /// 2 m/s climb): the tests check the machine's logic, independently of the landing's defaults.
+    fn hand_params() -> LandingParams {
+        LandingParams {
+            h_platform: 1.5,
+            r_sync: 10.0,
+            r_descent: 1.5,
+            v_descent: 1.0,
+            t_descent: 2.0,
+            descent_rate: 0.75,
+            r_abort: 3.0,
+            gate_x: 1.0,
+            climb_rate: 2.0,
+            ..LandingParams::default()
+        }
+    }
+
+    #[test]
+    fn a_zero_dwell_still_needs_the_descent_condition() {
+        // t_descent = 0 once let SYNC descend at once, far from the partner (the dwell counter started
+        // at 0 >= 0); now the condition must hold at the step itself.
+        let p = LandingParams {
+            t_descent: 0.0,
+            ..hand_params()
+        };
+        let mut sm = LandingSm {
+            phase: Phase::Sync,
+            h_des: p.h_platform + p.h_sync,
+            ..Default::default()
+        };
+        for _ in 0..100 {
+            sm.step(&p, &obs(5.0, 0.0, 6.5), DT);
+        }
+        assert_eq!(sm.phase, Phase::Sync);
+        sm.step(&p, &obs(1.0, 0.0, 6.5), DT);
+        assert_eq!(sm.phase, Phase::Descent);
+    }
+
     fn obs(d: f64, v: f64, h: f64) -> Observation {
         Observation {
             x_rel: d,
@@ -570,10 +611,7 @@ mod tests {
     #[test]
     fn nominal_landing_sequence_and_its_timing() {
         // The numbers below are worked out for a 1.5 m platform.
-        let p = LandingParams {
-            h_platform: 1.5,
-            ..LandingParams::default()
-        };
+        let p = hand_params();
         let mut sm = LandingSm::new(&p, true);
         assert_eq!((sm.phase, sm.h_des), (Phase::Approach, 16.5));
         // Far away: stays in APPROACH.
@@ -607,10 +645,7 @@ mod tests {
     #[test]
     fn sync_dwell_restarts_when_the_condition_breaks() {
         // The numbers below are worked out for a 1.5 m platform.
-        let p = LandingParams {
-            h_platform: 1.5,
-            ..LandingParams::default()
-        };
+        let p = hand_params();
         let mut sm = LandingSm {
             phase: Phase::Sync,
             h_des: p.h_platform + p.h_sync,
@@ -648,10 +683,7 @@ mod tests {
     #[test]
     fn flare_gate_failure_goes_around_and_returns_to_sync() {
         // The numbers below are worked out for a 1.5 m platform.
-        let p = LandingParams {
-            h_platform: 1.5,
-            ..LandingParams::default()
-        };
+        let p = hand_params();
         let mut sm = LandingSm {
             phase: Phase::Descent,
             h_des: 6.5,
@@ -688,10 +720,7 @@ mod tests {
     #[test]
     fn descent_aborts_beyond_r_abort_and_final_respects_the_commit_height() {
         // The numbers below are worked out for a 1.5 m platform.
-        let p = LandingParams {
-            h_platform: 1.5,
-            ..LandingParams::default()
-        };
+        let p = hand_params();
         let mut sm = LandingSm {
             phase: Phase::Descent,
             h_des: 6.0,

@@ -40,6 +40,13 @@ pub struct Params {
     pub chi_max: f64,
     pub eps: f64,
     pub f_eps: f64,
+    /// Relative effort uncertainty the PC allows for (see [`popc::PcSettings::safety`]).
+    pub pc_safety: f64,
+    /// Energy accounting: 0 = paper-literal (eqs. 12, 13 with no initial storage), 1 = initial storage
+    /// E0 from the initial offset ([`popc::initial_budget`]).
+    pub budget: i32,
+    /// Scale of the initial storage (1 = the rule as stated), for studies.
+    pub e0_scale: f64,
     pub inputs_at_step_end: bool,
     pub landing: LandingParams,
 }
@@ -144,6 +151,7 @@ pub struct Outputs {
     pub e_out: f64,
     pub e_out_sent: f64,
     pub e_pc: f64,
+    pub e0: f64,
     pub pc_active: bool,
     pub margin: f64,
     pub margin_pred: f64,
@@ -197,6 +205,7 @@ impl Tdpa {
         PcSettings {
             eps: self.p.eps,
             f_eps: self.p.f_eps,
+            safety: self.p.pc_safety,
             ..PcSettings::default()
         }
     }
@@ -223,6 +232,12 @@ impl Tdpa {
             return fail(format!(
                 "parameter port = {} must be 0 (scalar) or 1 (2-D)",
                 p.port
+            ));
+        }
+        if !(0..=1).contains(&p.budget) {
+            return fail(format!(
+                "parameter budget = {} must be 0 (paper-literal) or 1 (initial storage E0)",
+                p.budget
             ));
         }
         if !(0..=1).contains(&p.effort_mode) {
@@ -356,7 +371,8 @@ impl Tdpa {
         self.y.e_out_sent = a.e_out_sent;
         self.y.e_pc = a.e_pc();
         self.y.margin = a.margin_applied();
-        self.y.margin_pred = a.e_in_r - a.e_out_sent;
+        self.y.margin_pred = a.credit() - a.e_out_sent;
+        self.y.e0 = a.e0;
         self.y.n_resets = i32::try_from(self.s.epoch.n_resets).unwrap_or(i32::MAX);
     }
 
@@ -459,12 +475,12 @@ impl Model for Tdpa {
         .range(0.0, 100.0);
         t.real_parameter(
             "kp_y",
-            "Proportional gain of C_Y (lateral)",
+            "Proportional gain of C_Y (lateral; tuned in the full system for a 0.85 s no-TDPA lateral delay margin, README)",
             |m| m.p.pid_y.kp,
             |m, v| m.p.pid_y.kp = v,
         )
         .unit("1/s")
-        .start(1.5)
+        .start(1.0)
         .range(0.0, 100.0);
         t.real_parameter(
             "ki_y",
@@ -482,7 +498,7 @@ impl Model for Tdpa {
             |m, v| m.p.pid_y.kd = v,
         )
         .unit("1")
-        .start(1.5)
+        .start(0.55)
         .range(0.0, 100.0);
         t.real_parameter(
             "T_f",
@@ -570,6 +586,32 @@ impl Model for Tdpa {
         .unit("N")
         .start(1e-3)
         .range(0.0, 1e9);
+        t.real_parameter(
+            "pc_safety",
+            "Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |f| |v| (the effort model may be off by sigma; 0 = trust it exactly)",
+            |m| m.p.pc_safety,
+            |m, v| m.p.pc_safety = v,
+        )
+        .unit("1")
+        .start(0.2)
+        .range(0.0, 10.0);
+        t.integer_parameter(
+            "budget",
+            "Energy accounting: 0 = paper-literal (no initial storage), 1 = initial storage E0 = d0 max(0, f(0).e) from the initial offset (energy tank)",
+            |m| m.p.budget,
+            |m, v| m.p.budget = v,
+        )
+        .start_int(1)
+        .int_range(0, 1);
+        t.real_parameter(
+            "E0_scale",
+            "Scale of the initial storage E0 (1 = the rule as stated; for studies)",
+            |m| m.p.e0_scale,
+            |m, v| m.p.e0_scale = v,
+        )
+        .unit("1")
+        .start(1.0)
+        .range(0.0, 100.0);
         t.boolean_parameter("inputs_at_step_end", "Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r", |m| m.p.inputs_at_step_end, |m, v| m.p.inputs_at_step_end = v)
             .start_bool(false);
         landing::declare_parameters(t);
@@ -950,6 +992,12 @@ impl Model for Tdpa {
             |m| m.y.e_pc,
         )
         .unit("J");
+        t.real_output(
+            "E0",
+            "Initial storage of the consumed TDPN in this epoch (0 when budget = 0)",
+            |m| m.y.e0,
+        )
+        .unit("J");
         t.boolean_output(
             "pc_active",
             "The PC modified the command at this step",
@@ -1092,8 +1140,18 @@ impl Model for Tdpa {
         //    effort model includes the thrust change the new height command causes.
         self.landing_step(dt);
 
-        // 7. Observer and exact PC (eqs. 12-17).
+        // 7. Observer and exact PC (eqs. 12-17), with the initial storage fixed at the first step of the
+        //    epoch that knows the partner's position.
         let model = self.effort_model();
+        if !self.s.acc.e0_set && held.valid {
+            self.s.acc.e0_set = true;
+            if self.p.budget == 1 {
+                let sgn = self.side_sign();
+                let rel = [sgn * self.y.x_rel_hat, sgn * self.y.y_rel_hat];
+                let f = model.effort(self.s.v_sent, self.s.chi_sent).vec;
+                self.s.acc.e0 = self.p.e0_scale * popc::initial_budget(rel, f);
+            }
+        }
         let settings = self.settings();
         let out = pc_step(
             &mut self.s.acc,

@@ -34,7 +34,7 @@
 //! the power of the command actually sent: with an effort that depends on the command, this is what keeps
 //! eq. 12 exact; eq. 17's literal ΔT Σ β f^2 is the special case of a constant effort.
 
-use crate::port::{EffortModel, PortKind, flow_out, power_out, wrap_pi};
+use crate::port::{EffortModel, PortKind, flow_out, power_bound, power_out, wrap_pi};
 use serde::{Deserialize, Serialize};
 
 /// Energy accounts of one vehicle for the present epoch, J.
@@ -53,6 +53,11 @@ pub struct Accounts {
     pub e_out_applied: f64,
     /// e_in_r at the previous step (pairs with the applied effort of the previous step's command).
     pub e_in_r_prev: f64,
+    /// Initial storage E0 of the consumed TDPN in this epoch (energy-tank reading of passivity,
+    /// E_out - E_in <= E0; 0 in the paper-literal accounting), J. See [`initial_budget`].
+    pub e0: f64,
+    /// E0 has been fixed for this epoch (at the first step with the partner's data).
+    pub e0_set: bool,
 }
 
 impl Accounts {
@@ -79,7 +84,39 @@ impl Accounts {
     /// Passivity margin from applied quantities: received input energy minus the energy delivered at
     /// the output port computed with the effort the vehicle actually applied, J.
     pub fn margin_applied(&self) -> f64 {
-        self.e_in_r_prev - self.e_out_applied
+        self.e_in_r_prev + self.e0 - self.e_out_applied
+    }
+
+    /// Energy credited to the consumed TDPN: received input energy plus the initial storage, J.
+    pub fn credit(&self) -> f64 {
+        self.e_in_r + self.e0
+    }
+}
+
+/// Initial storage E0 of a vehicle's consumed TDPN (energy-tank reading of passivity, J).
+///
+/// A network that starts charged is passive when the energy it delivers never exceeds what entered it
+/// *plus its initial storage*: E_out(k) - E_in(k - T) <= E0 (passivity with bounded initial storage;
+/// energy tanks of the two-layer teleoperation approach, Franken et al., IEEE T-RO 27(4), 2011). In the
+/// landing the charged element is the cooperative controller, which starts with the initial offset
+/// d0 = |p_rel(0)| between the vehicles. The rule: E0 is the work that the vehicle's own effort at the
+/// start, f(0), would do if the vehicle alone closed the whole initial offset,
+///   E0 = d0 max(0, f(0) . e),   e the unit vector from the vehicle towards its partner,
+/// i.e. an upper bound on the output energy the *delay-free* synchronisation needs at this port. For
+/// the aircraft behind the platform, f(0) (thrust) points towards the partner: E0 = T_cmd(0) d0. For the
+/// ground vehicle ahead, its drive force points away from the partner: E0 = 0 (slowing down with a
+/// positive drive force is negative output power, no energy is needed). E0 depends only on the state at
+/// the start of the epoch, never on the delay.
+pub fn initial_budget(rel: [f64; 2], effort: [f64; 2]) -> f64 {
+    let d0 = rel[0].hypot(rel[1]);
+    if !(d0.is_finite() && d0 > 0.0) {
+        return 0.0;
+    }
+    let along = (effort[0] * rel[0] + effort[1] * rel[1]) / d0;
+    if along.is_finite() {
+        d0 * along.max(0.0)
+    } else {
+        0.0
     }
 }
 
@@ -94,6 +131,9 @@ pub struct PcSettings {
     pub slope_min: f64,
     /// Largest |V_0 - V_held| for the admittance path, m/s (beyond: flow-scaling path).
     pub dv_path_max: f64,
+    /// Relative effort uncertainty sigma the PC allows for when it sizes a modified command: the
+    /// energy it lets out is computed with the pessimistic power P + sigma |f| |v| (1).
+    pub safety: f64,
 }
 
 impl Default for PcSettings {
@@ -103,6 +143,7 @@ impl Default for PcSettings {
             f_eps: 1e-3,
             slope_min: 1e-9,
             dv_path_max: 50.0,
+            safety: 0.0,
         }
     }
 }
@@ -330,8 +371,11 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     let p_hat = power_out(kind, model, v_hat, chi_hat, v_land);
     let e_pc_prev = acc.e_pc();
     acc.e_out += dt * p_hat.max(0.0);
-    // Eq. 12: W(k) = E_in(k - T) - E_out(k) + E_PC(k - 1).
-    let w = acc.e_in_r - acc.e_out + e_pc_prev;
+    // Eq. 12: W(k) = E_in(k - T) - E_out(k) + E_PC(k - 1) (+ E0 in the tank reading).
+    let w = acc.credit() - acc.e_out + e_pc_prev;
+    // The balance closed on the energy the vehicle actually took up to k - 1 (its applied effort with
+    // the commands sent) as well: a model error then affects one step only, never the sum.
+    let spent = acc.e_out_sent.max(acc.e_out_applied);
     let mut out = PcOut {
         v: v_hat,
         chi: chi_hat,
@@ -344,16 +388,24 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         p_hat,
         p_sent: p_hat,
     };
-    if enabled && w < -settings.eps {
-        // Energy available for this step's output: what entered minus what has left so far. A deficit
-        // (only possible within eps, or after an incomplete step) cannot be paid back with negative
-        // power under eq. 7's positive-part bookkeeping, so the target is at least "no output power".
-        let avail = (acc.e_in_r - acc.e_out_sent).max(0.0);
+    let sigma = settings.safety;
+    let pess = |v: f64, c: f64| {
+        power_out(kind, model, v, c, v_land) + sigma * power_bound(kind, model, v, c, v_land)
+    };
+    let trigger = w < -settings.eps
+        || (sigma > 0.0
+            && acc.credit() - spent - dt * pess(v_hat, chi_hat).max(0.0) < -settings.eps);
+    if enabled && trigger {
+        // Energy available for this step's output: what entered minus what has left so far (the
+        // larger of the predicted and the applied count). A deficit (only possible within eps, or
+        // after an incomplete step) cannot be paid back with negative power under eq. 7's
+        // positive-part bookkeeping, so the target is at least "no output power".
+        let avail = (acc.credit() - spent).max(0.0);
         let target = avail / dt;
         let mut path = choose_path(kind, model, v_hat, chi_hat, v_land, settings);
         let power = |path: &Path, l: f64| {
             let (v, c) = path.at(l);
-            power_out(kind, model, v, c, v_land)
+            pess(v, c)
         };
         let (mut lambda, mut met) = largest_feasible(|l| power(&path, l), target);
         if !met {
@@ -532,6 +584,83 @@ mod tests {
         // Nothing available: the power sent is zero up to the rounding of the previous step's balance.
         assert!(o2.p_sent * 0.01 < 1e-12);
         assert!(a.e_out_sent <= a.e_in_r);
+    }
+
+    #[test]
+    fn initial_budget_is_the_own_effort_s_work_over_the_offset_towards_the_partner() {
+        // Aircraft 200 m behind and 10 m beside the partner, 7.6 N of thrust along x: E0 = d0 f.e.
+        let rel = [200.0, 10.0];
+        let d0 = 200.0f64.hypot(10.0);
+        let e0 = initial_budget(rel, [7.6, 0.0]);
+        assert!((e0 - 7.6 * 200.0).abs() < 1e-9, "{e0}");
+        assert!((initial_budget(rel, [7.6, 1.0]) - (7.6 * 200.0 + 10.0)).abs() < 1e-9);
+        // Ground vehicle ahead, drive force pointing away from the partner: nothing is needed.
+        assert_eq!(initial_budget([-200.0, -10.0], [488.0, 0.0]), 0.0);
+        // No offset or no data: no storage.
+        assert_eq!(initial_budget([0.0, 0.0], [7.6, 0.0]), 0.0);
+        assert_eq!(initial_budget([f64::NAN, 0.0], [7.6, 0.0]), 0.0);
+        assert!(d0 > 200.0);
+    }
+
+    #[test]
+    fn initial_storage_is_credited_and_spent_once() {
+        let s = PcSettings::default();
+        let m = model(12.0, 5.5);
+        let mut a = Accounts {
+            e0: 1.0,
+            ..Default::default()
+        };
+        // 25 m/s: P = 39.5 * 5 = 197.5 W, 1.975 J a step: the first 1 J passes through the storage.
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active);
+        assert!((0.01 * o.p_sent - 1.0).abs() < 1e-12, "{}", o.p_sent);
+        assert!((a.credit() - a.e_out_sent).abs() < 1e-12);
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active && 0.01 * o.p_sent < 1e-12);
+    }
+
+    #[test]
+    fn the_safety_term_keeps_the_margin_when_the_effort_is_off_by_sigma() {
+        // The vehicle applies an effort 20 % above the model's; with sigma = 0.2 the energy it really
+        // takes still fits what is available.
+        let s = PcSettings {
+            safety: 0.2,
+            ..Default::default()
+        };
+        let m = model(12.0, 5.5);
+        let mut a = Accounts {
+            e_in_r: 0.2,
+            ..Default::default()
+        };
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active && !o.incomplete);
+        let applied = 1.2 * m.long(o.v) * (o.v - 20.0);
+        assert!(0.01 * applied <= 0.2 + 1e-12, "{}", 0.01 * applied);
+        // Without it the same error overdraws.
+        let mut b = Accounts {
+            e_in_r: 0.2,
+            ..Default::default()
+        };
+        let o = pc_step(&mut b, &input(&m, 25.0, &PcSettings::default()));
+        assert!(0.01 * 1.2 * m.long(o.v) * (o.v - 20.0) > 0.2);
+    }
+
+    #[test]
+    fn the_observer_closes_on_the_applied_energy() {
+        // The previous command took more than predicted (applied 0.5 J, predicted 0.3 J): the PC
+        // counts what was really taken, so only E_in - 0.5 J remains.
+        let s = PcSettings::default();
+        let m = model(12.0, 5.5);
+        let mut a = Accounts {
+            e_in_r: 0.6,
+            e_out: 0.3,
+            e_out_sent: 0.3,
+            e_out_applied: 0.5,
+            ..Default::default()
+        };
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active);
+        assert!((0.01 * o.p_sent - 0.1).abs() < 1e-12, "{}", 0.01 * o.p_sent);
     }
 
     #[test]

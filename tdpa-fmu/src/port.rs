@@ -149,6 +149,19 @@ pub fn flow_out(kind: PortKind, v: f64, chi: f64, v_land: f64) -> [f64; 2] {
 
 /// Output-port power of command (v, chi) with the effort the vehicle's model predicts for it, W.
 /// Positive: the network delivers energy to the vehicle.
+/// |f| |v| at the output port: the largest change of the output power when the effort is off by its
+/// full size in any direction (the PC's safety term scales it), W.
+pub fn power_bound(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64) -> f64 {
+    let fl = flow_out(kind, v, chi, v_land);
+    match kind {
+        PortKind::Scalar => (m.long(v) * fl[0]).abs(),
+        PortKind::Vector => {
+            let f = m.vector(v, chi);
+            f[0].hypot(f[1]) * fl[0].hypot(fl[1])
+        }
+    }
+}
+
 pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64) -> f64 {
     let fl = flow_out(kind, v, chi, v_land);
     match kind {

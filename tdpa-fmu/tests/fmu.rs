@@ -194,6 +194,7 @@ fn aircraft_side_hand_computed_eqs_12_to_21() {
         1e-12,
         "margin_pred step 2",
     );
+    let f_pred2 = i.get("f_pred");
     // Step 3: the partner's E_in does not grow, a faster command needs the PC again.
     own(
         &mut i,
@@ -203,6 +204,8 @@ fn aircraft_side_hand_computed_eqs_12_to_21() {
         &mut i,
         [0.64, 1.2, 0.2, 2.5, 0.5, 100.0, 0.0, 0.0, 0.5, 0.0],
     );
+    // The vehicle reports the effort it applied for step 2's command (the predicted one).
+    assert_eq!(i.set("f_applied", f_pred2), Status::Ok);
     assert_eq!(i.do_step(1.02, DT), Status::Ok);
     let v_hat3 = i.get("v_hat");
     let f_hat3 = 14.0 + 5.5 * (v_hat3 - v_hat2);

@@ -57,6 +57,19 @@ fn approach_config(delay: f64, mode: &str) -> Config {
         delay_ga: delay,
         ..Config::default()
     };
+    // The landing thresholds this reduced-loop study was worked out for (10 m sync radius, a 2 s dwell
+    // within 1.5 m and 1 m/s, 0.75 m/s descent, 3 m abort radius, 1 m gate, 2 m/s climb); the FMU's
+    // defaults are tuned in the full six-FMU system instead (README, "Reproducing the paper").
+    c.params.extend([
+        ("r_sync", 10.0),
+        ("r_descent", 1.5),
+        ("v_descent", 1.0),
+        ("t_descent", 2.0),
+        ("descent_rate", 0.75),
+        ("r_abort", 3.0),
+        ("gate_x", 1.0),
+        ("climb_rate", 2.0),
+    ]);
     match mode {
         "OFF" => {}
         "DEV" => {

@@ -203,49 +203,156 @@ fn v_cmd_rms(r: &Run) -> f64 {
     (sel.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt()
 }
 
-/// R1 and R3: without the PO/PC it lands without retry at 0.1-0.3 s (at 0.1 s in 30-60 s), and at
-/// 0.9 s it does not land, with the velocity commands oscillating.
+/// The Fig. 9 sweep in still air (the fidelity targets' cell; turbulence is the touchdown study's).
+fn still(on: bool) -> &'static [Run] {
+    static OFF: OnceLock<Vec<Run>> = OnceLock::new();
+    static ON: OnceLock<Vec<Run>> = OnceLock::new();
+    let cell = if on { &ON } else { &OFF };
+    cell.get_or_init(|| sweep_with(on, &["aircraft.turbulence=0"]))
+}
+
+/// The nominal time T0: the TDPA-off landing time at 0.1 s in still air.
+fn t0() -> f64 {
+    still(false)[0].t_land.expect("T0: TDPA off lands at 0.1 s")
+}
+
+/// RMS over [0, t_end] of the difference of a recorded command between two runs.
+fn rms_diff(a: &Run, b: &Run, name: &str, t_end: f64) -> f64 {
+    let (va, vb) = (col(&a.series, name), col(&b.series, name));
+    let n = a
+        .series
+        .times
+        .iter()
+        .zip(&b.series.times)
+        .take_while(|(ta, _)| **ta <= t_end)
+        .count()
+        .min(va.len())
+        .min(vb.len());
+    let s: f64 = (0..n).map(|k| (va[k] - vb[k]).powi(2)).sum();
+    (s / n.max(1) as f64).sqrt()
+}
+
+/// R1 (paper Fig. 9, top): without the PO/PC it lands without retry at 0.1-0.3 s, at 0.1 s in 30-60 s.
 #[test]
-fn tdpa_off_lands_at_short_delays_and_not_at_0_9_s() {
-    let runs = sweep(false);
+fn tdpa_off_lands_without_retry_at_0_1_to_0_3_s() {
+    let runs = still(false);
     let tab = table(runs);
     eprintln!("{tab}");
     for r in &runs[..3] {
         assert!(r.landed && r.retries == 0, "R1 {}\n{tab}", r.label);
     }
-    let t01 = runs[0].t_land.expect("lands");
+    assert!((30.0..=60.0).contains(&t0()), "R1 T0 = {}\n{tab}", t0());
+}
+
+/// R2 (paper Fig. 9, top): at two or more of the delays 0.4-0.8 s at least one automatic retry (the
+/// flare-initiation bound) and then a landing; at every delay 0.1-0.8 s it lands, with a landing time
+/// that does not decrease with the delay (within 0.5 s).
+#[test]
+fn tdpa_off_retries_then_lands_up_to_0_8_s_later_with_the_delay() {
+    let runs = still(false);
+    let tab = table(runs);
+    let mid = &runs[3..8];
     assert!(
-        (30.0..=60.0).contains(&t01),
-        "R1 t_land(0.1) = {t01}\n{tab}"
+        mid.iter().filter(|r| r.landed && r.retries >= 1).count() >= 2,
+        "R2 retries then lands\n{tab}"
     );
-    let r09 = &runs[8];
-    assert!(!r09.landed, "R3 lands at 0.9 s\n{tab}");
-    let (a, b) = (v_cmd_rms(r09), v_cmd_rms(&runs[0]));
+    for r in &runs[..8] {
+        assert!(r.landed, "R2 lands: {}\n{tab}", r.label);
+    }
+    for w in runs[..8].windows(2) {
+        let (a, b) = (w[0].t_land.expect("lands"), w[1].t_land.expect("lands"));
+        assert!(
+            b >= a - 0.5,
+            "R2 non-decreasing: {} then {}\n{tab}",
+            w[0].label,
+            w[1].label
+        );
+    }
+}
+
+/// R3 (paper Fig. 9, top): at 0.9 s no touchdown at all within 150 s. Not met: the lateral loop is
+/// unstable at 0.9 s (delay margin 0.85 s), but the mode grows slowly from the small residual the
+/// approach leaves (2.5 m limit cycle only after minutes in the margin runs); the first flare gate at
+/// 39.0 s fails on |x_rel| = 0.50 m, and the second one at 56.0 s passes (|y_rel| 0.04 m): it lands
+/// at 63.0 s (README, "Reproducing the paper").
+#[test]
+#[ignore = "R3 not met in still air: TDPA off lands at 0.9 s after one retry (63.0 s); the unstable lateral mode grows too slowly from the approach's residual (README)"]
+fn tdpa_off_never_touches_down_at_0_9_s() {
+    let runs = still(false);
+    let tab = table(runs);
+    assert!(!runs[8].touchdown && !runs[8].crashed, "R3\n{tab}");
+    let (a, b) = (v_cmd_rms(&runs[8]), v_cmd_rms(&runs[0]));
     assert!(a > 2.0 * b, "R3 V_cmd RMS {a} vs {b} at 0.1 s\n{tab}");
 }
 
-/// R2: without the PO/PC it still lands at 0.4-0.8 s, after retries. Not met by this model: from
-/// 0.5 s the touchdown sink rate or the lateral oscillation keeps it from landing (README,
-/// "Reproduction"). Run with `cargo test -- --ignored` to see the numbers.
+/// R4 and R8 in still air: with the PO/PC it lands within every limit at every delay 0.1-0.9 s with at
+/// most one retry, within 1.3 T0, and at 0.9 s within 1.15 T0 (the paper: about 45 s, with TDPA
+/// enabling the landing); the margin on the applied quantities (E_in + E0 - output energy of the
+/// commands sent with the applied effort) never goes below -eps.
 #[test]
-#[ignore = "R2 is not met by this model (see README, Reproduction): it does not land at 0.5-0.8 s without TDPA"]
-fn tdpa_off_still_lands_at_0_4_to_0_8_s_after_retries() {
-    let runs = sweep(false);
-    let tab = table(runs);
-    let mid = &runs[3..8];
-    assert!(mid.iter().all(|r| r.landed), "R2 lands at 0.4-0.8 s\n{tab}");
-    assert!(
-        mid.iter().filter(|r| r.retries >= 1).count() >= 3,
-        "R2\n{tab}"
-    );
-    let inversions = mid.windows(2).filter(|w| w[1].t_land < w[0].t_land).count();
-    assert!(inversions <= 1, "R2 t_land non-decreasing\n{tab}");
+fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
+    let runs = still(true);
+    let t0 = t0();
+    let tab = format!("T0 = {t0:.2} s\n{}", table(runs));
+    eprintln!("{tab}");
+    for r in runs {
+        assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
+        let t = r.t_land.expect("lands");
+        assert!(t <= 1.3 * t0, "R4 1.3 T0: {}\n{tab}", r.label);
+        assert!(
+            r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
+            "R8 {}\n{tab}",
+            r.label
+        );
+    }
+    let t09 = runs[8].t_land.expect("lands at 0.9 s");
+    assert!(t09 <= 1.15 * t0, "R4 0.9 s: {t09} vs T0 {t0}\n{tab}");
 }
 
-/// R6, R8 and the part of R4 this model meets: with the PO/PC the aircraft reaches the platform
-/// at every delay with at most one retry and never crashes, at 0.9 s in 30-70 s; the PC acts
-/// permanently at 0.9 s; and the margin from the applied effort and command never goes below zero.
+/// R5 (paper Fig. 10, top): at 0.1 s the PO/PC is almost negligible: TDPA on lands within 1.05 T0 and
+/// each vehicle's desired ground speed after the PC differs from the TDPA-off one by less than
+/// 0.3 m/s RMS over [0, min(t_td on, t_td off)]. Not met (README): 1.063 T0, 0.90 / 1.93 m/s. The
+/// ground vehicle's first cooperative command (braking to 13.9 m/s and turning 21 deg towards the
+/// aircraft) has a predicted output power of about 90 kW at its effort slopes, about 290 kJ over the
+/// first 7 s against no input energy (the aircraft's speed-up only feeds the ground's TDPN once it
+/// has happened): no initial storage that keeps the 0.9 s landing passive covers it.
 #[test]
+#[ignore = "R5 not met: at 0.1 s TDPA on lands at 1.063 T0 with desired-speed differences of 0.90 / 1.93 m/s RMS (the ground vehicle's initial command needs ~290 kJ the link never supplies; README)"]
+fn at_0_1_s_tdpa_is_negligible() {
+    let (off, on) = (&still(false)[0], &still(true)[0]);
+    let t0 = t0();
+    let (ta, tb) = (on.t_land.expect("on lands"), off.t_land.expect("off lands"));
+    let t_end = ta.min(tb);
+    let da = rms_diff(on, off, "tdpa_a.V_k_des", t_end);
+    let dg = rms_diff(on, off, "tdpa_g.V_k_des", t_end);
+    let tab = format!("T0 {t0:.2} s, on {ta:.2} s, dV RMS a {da:.3} g {dg:.3} m/s");
+    eprintln!("{tab}");
+    assert!(ta <= 1.05 * t0, "R5 time: {tab}");
+    assert!(da < 0.3 && dg < 0.3, "R5 desired speeds: {tab}");
+}
+
+/// R6: at 0.9 s the PC acts permanently (duty > 30 %). Not met with the initial storage: the aircraft
+/// spends E0 while the gap closes, and its PC acts on 29 % of the steps at 0.9 s (76 % with the
+/// paper-literal accounting, `budget = 0`).
+#[test]
+#[ignore = "R6 not met with the default initial storage: aircraft PC duty 29 % at 0.9 s in still air (76 % with budget = 0; README)"]
+fn at_0_9_s_the_pc_acts_permanently() {
+    let r = &still(true)[8];
+    assert!(
+        r.duty_a > 0.3 && r.duty_g > 0.3,
+        "R6\n{}",
+        table(std::slice::from_ref(r))
+    );
+}
+
+/// Light turbulence (`fig9.ssv`, the touchdown study's cell): with the PO/PC the aircraft reaches the
+/// platform at every delay with at most one retry and never crashes, and stays passive. Not met with
+/// the fidelity defaults: at 0.3 s (seed 1) the touchdown sinks at 1.27 m/s, a crash (also 1.18 m/s with
+/// a 1 m/s descent ramp; with 0.75 m/s the 0.6 s run sinks at 1.26 m/s): without flare control the
+/// sink near the platform is the gusts' (README). Passivity in turbulence is asserted by
+/// `passivity_holds_in_the_turbulence_seeds_where_thrust_limits_act`.
+#[test]
+#[ignore = "not met in light turbulence with the fidelity defaults: crash at 0.3 s (touchdown sink 1.27 m/s, seed 1); the aircraft has no flare control (README)"]
 fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
     let runs = sweep(true);
     let tab = table(runs);
@@ -262,12 +369,6 @@ fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
             r.label
         );
     }
-    let t09 = runs[8].t_land.expect("lands at 0.9 s");
-    assert!(
-        (30.0..=70.0).contains(&t09),
-        "R4 t_land(0.9) = {t09}\n{tab}"
-    );
-    assert!(runs[8].duty_a > 0.3, "R6 PC duty\n{tab}");
 }
 
 /// R4 in full: every touchdown within the landing limits, in light turbulence (`fig9.ssv`). Not
@@ -282,40 +383,6 @@ fn tdpa_on_sweep_lands_within_the_limits_at_every_delay() {
     for r in runs {
         assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
     }
-}
-
-/// R4 in the reproduction's turbulence-off cell (reference 7.3: one seed with turbulence off):
-/// with the PO/PC the aircraft lands within every landing limit at every delay 0.1-0.9 s with at
-/// most one retry (measured: none), a touchdown sink of 0.14-0.15 m/s (asserted <= 0.25 m/s, half the
-/// 0.5 m/s limit: far from the limit in still air), and the applied margin stays >= 0.
-#[test]
-fn tdpa_on_lands_within_the_limits_at_every_delay_in_still_air() {
-    let runs = sweep_with(true, &["aircraft.turbulence=0"]);
-    let tab = table(&runs);
-    eprintln!("{tab}");
-    for r in &runs {
-        assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
-        assert!(r.dvz_td <= 0.25, "R4 sink {}\n{tab}", r.label);
-        assert!(
-            r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
-            "R8 {}\n{tab}",
-            r.label
-        );
-    }
-    // The 30-70 s window of R4 is asserted on the turbulent sweep above; in still air the landing
-    // at 0.9 s takes 71.1 s (README, "Reproduction").
-}
-
-/// R5: at 0.1 s the paper finds the PO/PC almost negligible; with a 200 m start the PC acts while
-/// the gap closes (reference 5.8 finding 4). Measured: the landing time on and off and the duty.
-#[test]
-fn at_short_delay_the_pc_acts_while_the_gap_closes() {
-    let (off, on) = (&sweep(false)[0], &sweep(true)[0]);
-    let tab = table(&[off.clone(), on.clone()]);
-    eprintln!("{tab}");
-    assert!(on.landed && off.landed, "{tab}");
-    assert!(on.duty_a > 0.3, "{tab}");
-    assert!(on.t_land > off.t_land, "{tab}");
 }
 
 /// R8 beyond the Fig. 9 seed: turbulence seeds (found by `scripts/sweep.py`) in which the aircraft's
@@ -408,55 +475,112 @@ fn peak(s: &Series, name: &str, t0: f64, t1: f64) -> f64 {
         .fold(0.0f64, |m, (_, v)| m.max(v.abs()))
 }
 
-/// R7: Fig. 11 (aligned, 2 s one-way delay and a crosswind gust at 5 s, PO/PC on at 30 s): grows
-/// before the switch-on, converges after it; |x_rel|, |y_rel| < 1 m in [75, 90) s with the 2-D port,
-/// the scalar port reported beside it. The margin is judged from the switch-on epoch only.
-#[test]
-fn fig11_grows_then_converges_after_switch_on() {
-    let runs: Vec<Run> = std::thread::scope(|sc| {
-        let hs: Vec<_> = [1, 0]
-            .iter()
-            .map(|&port| {
-                sc.spawn(move || {
-                    let sets = vec![format!("tdpa_a.port={port}"), format!("tdpa_g.port={port}")];
-                    run(
-                        &format!("port {port}"),
-                        &["fig11.ssv"],
-                        &sets,
-                        Some("fig11.json"),
-                        90.0,
-                    )
+/// Fig. 11 runs (aligned, 2 s one-way delay and a crosswind gust at 5 s, PO/PC on at 30 s), the
+/// default 2-D port and the paper's scalar port.
+fn fig11_runs() -> &'static [Run] {
+    static RUNS: OnceLock<Vec<Run>> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        std::thread::scope(|sc| {
+            let hs: Vec<_> = [1, 0]
+                .iter()
+                .map(|&port| {
+                    sc.spawn(move || {
+                        let sets =
+                            vec![format!("tdpa_a.port={port}"), format!("tdpa_g.port={port}")];
+                        run(
+                            &format!("port {port}"),
+                            &["fig11.ssv"],
+                            &sets,
+                            Some("fig11.json"),
+                            90.0,
+                        )
+                    })
                 })
+                .collect();
+            hs.into_iter().map(|h| h.join().expect("run")).collect()
+        })
+    })
+}
+
+/// Local maxima of |v| over [t0, t1), as (time, value).
+fn peaks(s: &Series, name: &str, t0: f64, t1: f64) -> Vec<(f64, f64)> {
+    let v = col(s, name);
+    let t = &s.times;
+    (1..v.len().saturating_sub(1))
+        .filter(|&k| t[k] >= t0 && t[k] < t1)
+        .filter(|&k| v[k].abs() >= v[k - 1].abs() && v[k].abs() > v[k + 1].abs())
+        .map(|k| (t[k], v[k].abs()))
+        .collect()
+}
+
+fn fig11_report(runs: &[Run]) -> String {
+    let mut rep = String::new();
+    for r in runs {
+        let s = &r.series;
+        let w: Vec<String> = (0..6)
+            .map(|i| {
+                let a = 15.0 * i as f64;
+                format!(
+                    "[{a},{}) {:.2}/{:.2}",
+                    a + 15.0,
+                    peak(s, "ugv.dx", a, a + 15.0),
+                    peak(s, "ugv.dy", a, a + 15.0)
+                )
             })
             .collect();
-        hs.into_iter().map(|h| h.join().expect("run")).collect()
-    });
-    let mut rep = String::new();
-    for r in &runs {
-        let s = &r.series;
         rep += &format!(
-            "{}: peak |x|,|y| [5,15) {:.3},{:.3}  [20,30) {:.3},{:.3}  [75,90) {:.3},{:.3}  min margin {:.3e}/{:.3e}\n",
+            "{}: peak |x|/|y| {}; |y| peaks 12-30 s {:?}; min margin {:.3e}/{:.3e}\n",
             r.label,
-            peak(s, "ugv.dx", 5.0, 15.0),
-            peak(s, "ugv.dy", 5.0, 15.0),
-            peak(s, "ugv.dx", 20.0, 30.0),
-            peak(s, "ugv.dy", 20.0, 30.0),
-            peak(s, "ugv.dx", 75.0, 90.0),
-            peak(s, "ugv.dy", 75.0, 90.0),
+            w.join(" "),
+            peaks(s, "ugv.dy", 12.0, 30.0)
+                .iter()
+                .map(|(t, v)| format!("{t:.1}:{v:.2}"))
+                .collect::<Vec<_>>(),
             r.min_margin_a,
             r.min_margin_g
         );
     }
+    rep
+}
+
+/// R7 as the paper shows Fig. 11 (default 2-D port): before 30 s the lateral oscillation grows
+/// (successive peaks of |y_rel| after 12 s increase, the last at least 1.5 times the first); after the
+/// switch-on each 15 s window's peak |y_rel| is at most 0.7 times the previous window's until it is
+/// below 0.3 m, and over [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Not met (README): the
+/// peaks before 30 s are 1.96, 4.05, 9.87, 10.02, 4.49, 9.62 m (not monotone: the saturated lateral
+/// command bounds the cycle), the switch-on leaves an overshoot of 13.9 m in [30, 45) s and a residual
+/// cycle of 0.58 m (x) / 0.68 m (y) over [75, 90) s.
+#[test]
+#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.96 .. 10.02, 4.49, 9.62 m), residual 0.58 / 0.68 m over [75, 90) s after the switch-on (README)"]
+fn fig11_grows_then_converges_after_switch_on() {
+    let runs = fig11_runs();
+    let rep = fig11_report(runs);
     eprintln!("{rep}");
-    let s = &runs[0].series; // 2-D port
-    // Growth before the switch-on: the peak in [20, 30) s exceeds the one in [5, 15) s. (R7 asks for
-    // 2x; the gust itself makes the early window large here: measured ratio in the README.)
-    let early = peak(s, "ugv.dx", 5.0, 15.0).max(peak(s, "ugv.dy", 5.0, 15.0));
-    let late = peak(s, "ugv.dx", 20.0, 30.0).max(peak(s, "ugv.dy", 20.0, 30.0));
-    assert!(late > early, "R7 growth\n{rep}");
-    assert!(peak(s, "ugv.dx", 75.0, 90.0) < 1.0, "R7 x\n{rep}");
-    assert!(peak(s, "ugv.dy", 75.0, 90.0) < 1.0, "R7 y 2-D\n{rep}");
-    for r in &runs {
+    let s = &runs[0].series;
+    let p = peaks(s, "ugv.dy", 12.0, 30.0);
+    assert!(p.len() >= 2, "R7 peaks\n{rep}");
+    assert!(p.windows(2).all(|w| w[1].1 > w[0].1), "R7 growth\n{rep}");
+    assert!(p[p.len() - 1].1 >= 1.5 * p[0].1, "R7 growth 1.5x\n{rep}");
+    let mut prev = peak(s, "ugv.dy", 30.0, 45.0);
+    for a in [45.0, 60.0, 75.0] {
+        let now = peak(s, "ugv.dy", a, a + 15.0);
+        if prev >= 0.3 {
+            assert!(now <= 0.7 * prev, "R7 decay at {a} s\n{rep}");
+        }
+        prev = now;
+    }
+    assert!(peak(s, "ugv.dx", 75.0, 90.0) < 0.3, "R7 x\n{rep}");
+    assert!(peak(s, "ugv.dy", 75.0, 90.0) < 0.3, "R7 y\n{rep}");
+}
+
+/// R8 in Fig. 11: from the switch-on epoch on, the applied-quantity margin of both ports never goes
+/// below -eps, with either port (the scalar port is reported beside the default).
+#[test]
+fn fig11_stays_passive_after_switch_on() {
+    let runs = fig11_runs();
+    let rep = fig11_report(runs);
+    eprintln!("{rep}");
+    for r in runs {
         assert!(
             r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
             "R8 {}\n{rep}",

@@ -18,14 +18,23 @@ pub struct Fmu {
 }
 
 impl Fmu {
+    /// An instance with the paper-literal accounting (no initial storage, an exactly trusted effort
+    /// model) and the reduced loop's lateral gains kp_y = kd_y = 1.5, the settings the hand
+    /// computations and reduced-loop studies of these tests are worked out for; a test's own
+    /// parameters override them.
     pub fn new(name: &str) -> Self {
+        let mut inst = Instance::with_meta(
+            tdpa_fmu::__fmi2_meta(),
+            name,
+            Sink::Memory(Vec::new()),
+            false,
+        );
+        assert_eq!(inst.set_int("budget", 0), Status::Ok);
+        for (n, v) in [("pc_safety", 0.0), ("kp_y", 1.5), ("kd_y", 1.5)] {
+            assert_eq!(inst.set(n, v), Status::Ok, "{n}");
+        }
         Fmu {
-            inst: Instance::with_meta(
-                tdpa_fmu::__fmi2_meta(),
-                name,
-                Sink::Memory(Vec::new()),
-                false,
-            ),
+            inst,
             cache: HashMap::new(),
         }
     }
