@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{0d46a3c1-07c1-822e-98c2-261862625281}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{a64d84be-7eab-8e6b-b403-f2ad55a0ff2d}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -115,7 +115,7 @@
     <ScalarVariable name="f_eps" valueReference="20" description="Vanishing-effort guard: beta is not reported when |f| &lt;= f_eps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="1000000000" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="pc_safety" valueReference="21" description="Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |f| |v| (the effort model may be off by sigma; 0 = trust it exactly)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pc_safety" valueReference="21" description="Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |P| (the applied effort may be the model&apos;s scaled by 1 +- sigma; 0 = trust it exactly)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="10" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="budget" valueReference="22" description="Energy accounting: 0 = paper-literal (no initial storage), 1 = initial storage E0 = d0 max(0, f(0).e) from the initial offset (energy tank)" causality="parameter" variability="fixed" initial="exact">

@@ -33,9 +33,9 @@ RECORD = ["ugv.landed", "ugv.crashed", "ugv.t_td", "ugv.touchdown", "tdpa_a.n_re
 
 
 def master():
-    exe = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "release" / "landing-master"
+    exe = pathlib.Path(os.environ.get("LANDING_MASTER", ROOT / "target" / "release" / "landing-master"))
     if not exe.exists():
-        sys.exit(f"fidelity.py: {exe} not found (run scripts/package and cargo build --release -p landing-master)")
+        sys.exit(f"fidelity.py: {exe} not found (cargo build --release -p landing-master, or set LANDING_MASTER)")
     return exe
 
 

@@ -588,7 +588,7 @@ impl Model for Tdpa {
         .range(0.0, 1e9);
         t.real_parameter(
             "pc_safety",
-            "Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |f| |v| (the effort model may be off by sigma; 0 = trust it exactly)",
+            "Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |P| (the applied effort may be the model's scaled by 1 +- sigma; 0 = trust it exactly)",
             |m| m.p.pc_safety,
             |m, v| m.p.pc_safety = v,
         )

@@ -34,7 +34,7 @@
 //! the power of the command actually sent: with an effort that depends on the command, this is what keeps
 //! eq. 12 exact; eq. 17's literal ΔT Σ β f^2 is the special case of a constant effort.
 
-use crate::port::{EffortModel, PortKind, flow_out, power_bound, power_out, wrap_pi};
+use crate::port::{EffortModel, PortKind, flow_out, power_out, power_pessimistic, wrap_pi};
 use serde::{Deserialize, Serialize};
 
 /// Energy accounts of one vehicle for the present epoch, J.
@@ -132,7 +132,7 @@ pub struct PcSettings {
     /// Largest |V_0 - V_held| for the admittance path, m/s (beyond: flow-scaling path).
     pub dv_path_max: f64,
     /// Relative effort uncertainty sigma the PC allows for when it sizes a modified command: the
-    /// energy it lets out is computed with the pessimistic power P + sigma |f| |v| (1).
+    /// energy it lets out is computed with the pessimistic power P + sigma |P| (1).
     pub safety: f64,
 }
 
@@ -373,9 +373,6 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     acc.e_out += dt * p_hat.max(0.0);
     // Eq. 12: W(k) = E_in(k - T) - E_out(k) + E_PC(k - 1) (+ E0 in the tank reading).
     let w = acc.credit() - acc.e_out + e_pc_prev;
-    // The balance closed on the energy the vehicle actually took up to k - 1 (its applied effort with
-    // the commands sent) as well: a model error then affects one step only, never the sum.
-    let spent = acc.e_out_sent.max(acc.e_out_applied);
     let mut out = PcOut {
         v: v_hat,
         chi: chi_hat,
@@ -388,19 +385,17 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         p_hat,
         p_sent: p_hat,
     };
-    let sigma = settings.safety;
-    let pess = |v: f64, c: f64| {
-        power_out(kind, model, v, c, v_land) + sigma * power_bound(kind, model, v, c, v_land)
-    };
-    let trigger = w < -settings.eps
-        || (sigma > 0.0
-            && acc.credit() - spent - dt * pess(v_hat, chi_hat).max(0.0) < -settings.eps);
+    // Sized with the pessimistic power, a command's energy fits even when the applied effort is its
+    // model's scaled by 1 +- sigma. The trigger fires whenever W < -eps does: W(k) = credit -
+    // E_out,sent(k - 1) - ΔT max(P̂, 0), and pess(û) >= P̂.
+    let pess = |v: f64, c: f64| power_pessimistic(kind, model, v, c, v_land, settings.safety);
+    let trigger =
+        acc.credit() - acc.e_out_sent - dt * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
     if enabled && trigger {
-        // Energy available for this step's output: what entered minus what has left so far (the
-        // larger of the predicted and the applied count). A deficit (only possible within eps, or
-        // after an incomplete step) cannot be paid back with negative power under eq. 7's
-        // positive-part bookkeeping, so the target is at least "no output power".
-        let avail = (acc.credit() - spent).max(0.0);
+        // Energy available for this step's output: what entered minus what has left so far. A deficit
+        // (only possible within eps, or after an incomplete step) cannot be paid back with negative
+        // power under eq. 7's positive-part bookkeeping, so the target is at least "no output power".
+        let avail = (acc.credit() - acc.e_out_sent).max(0.0);
         let target = avail / dt;
         let mut path = choose_path(kind, model, v_hat, chi_hat, v_land, settings);
         let power = |path: &Path, l: f64| {
@@ -643,24 +638,6 @@ mod tests {
         };
         let o = pc_step(&mut b, &input(&m, 25.0, &PcSettings::default()));
         assert!(0.01 * 1.2 * m.long(o.v) * (o.v - 20.0) > 0.2);
-    }
-
-    #[test]
-    fn the_observer_closes_on_the_applied_energy() {
-        // The previous command took more than predicted (applied 0.5 J, predicted 0.3 J): the PC
-        // counts what was really taken, so only E_in - 0.5 J remains.
-        let s = PcSettings::default();
-        let m = model(12.0, 5.5);
-        let mut a = Accounts {
-            e_in_r: 0.6,
-            e_out: 0.3,
-            e_out_sent: 0.3,
-            e_out_applied: 0.5,
-            ..Default::default()
-        };
-        let o = pc_step(&mut a, &input(&m, 25.0, &s));
-        assert!(o.active);
-        assert!((0.01 * o.p_sent - 0.1).abs() < 1e-12, "{}", 0.01 * o.p_sent);
     }
 
     #[test]

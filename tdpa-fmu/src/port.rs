@@ -149,19 +149,6 @@ pub fn flow_out(kind: PortKind, v: f64, chi: f64, v_land: f64) -> [f64; 2] {
 
 /// Output-port power of command (v, chi) with the effort the vehicle's model predicts for it, W.
 /// Positive: the network delivers energy to the vehicle.
-/// |f| |v| at the output port: the largest change of the output power when the effort is off by its
-/// full size in any direction (the PC's safety term scales it), W.
-pub fn power_bound(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64) -> f64 {
-    let fl = flow_out(kind, v, chi, v_land);
-    match kind {
-        PortKind::Scalar => (m.long(v) * fl[0]).abs(),
-        PortKind::Vector => {
-            let f = m.vector(v, chi);
-            f[0].hypot(f[1]) * fl[0].hypot(fl[1])
-        }
-    }
-}
-
 pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64) -> f64 {
     let fl = flow_out(kind, v, chi, v_land);
     match kind {
@@ -171,6 +158,22 @@ pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64)
             f[0] * fl[0] + f[1] * fl[1]
         }
     }
+}
+
+/// Pessimistic output-port power P + sigma |P|, W: the largest power the command (v, chi) can have
+/// when the effort the vehicle applies is its model's scaled by a factor within [1 - sigma, 1 + sigma]
+/// (a slope or gain error of the model). It keeps the sign of P, so the set of commands with no output
+/// power is the same for every sigma < 1. sigma = 0 is [`power_out`].
+pub fn power_pessimistic(
+    kind: PortKind,
+    m: &EffortModel,
+    v: f64,
+    chi: f64,
+    v_land: f64,
+    sigma: f64,
+) -> f64 {
+    let p = power_out(kind, m, v, chi, v_land);
+    p + sigma * p.abs()
 }
 
 /// Same as [`power_out`] for an effort that is already known (e.g. the vehicle's applied effort), W.

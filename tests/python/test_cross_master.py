@@ -152,7 +152,6 @@ def test_libcosim_applies_the_inline_parameter_bindings(libcosim):
     assert "ugv.x0" in changed and "tdpa_g.side" in changed, changed
 
 
-@pytest.mark.skip(reason="not met since the initial-storage accounting became the default: our Jacobi run and libcosim differ by up to 2.2e-5 m (ugv.x) over 40 s, against 2.4e-12 m before; the PC switching on when E0 runs out amplifies the last-bit step-time differences (README)")
 def test_jacobi_master_agrees_with_libcosim_to_rounding(libcosim, jacobi):
     _, lc = libcosim
     assert len(jacobi) == N
@@ -164,7 +163,7 @@ def test_jacobi_master_agrees_with_libcosim_to_rounding(libcosim, jacobi):
     assert gap[0] - gap[-1] > 100.0
 
 
-@pytest.mark.skip(reason="not met since the initial-storage accounting became the default: Gauss-Seidel differs from libcosim by 1.95 m (aircraft.x) over 40 s, beyond the one-step travel of 0.2 m (README)")
+@pytest.mark.skip(reason="not met with the initial-storage default: after the aircraft's E0 runs out (about 29 s) its PC switches on intermittently (duty 8 % Gauss-Seidel, 23 % Jacobi) and Gauss-Seidel differs from libcosim's Jacobi by 1.71 m (aircraft.x) over 40 s, not O(h): 0.82 m at h/2, 1.06 m at h/4; with budget = 0 it is 0.0017 m (README)")
 def test_gauss_seidel_differs_from_libcosim_by_the_one_step_lag(tmp, libcosim):
     _, lc = libcosim
     gs = run_master(tmp, "gs", "--order", ORDER)

@@ -547,11 +547,11 @@ fn fig11_report(runs: &[Run]) -> String {
 /// (successive peaks of |y_rel| after 12 s increase, the last at least 1.5 times the first); after the
 /// switch-on each 15 s window's peak |y_rel| is at most 0.7 times the previous window's until it is
 /// below 0.3 m, and over [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Not met (README): the
-/// peaks before 30 s are 1.96, 4.05, 9.87, 10.02, 4.49, 9.62 m (not monotone: the saturated lateral
-/// command bounds the cycle), the switch-on leaves an overshoot of 13.9 m in [30, 45) s and a residual
-/// cycle of 0.58 m (x) / 0.68 m (y) over [75, 90) s.
+/// peaks before 30 s are 1.98, 4.07, 10.02, 8.88, 2.92, 10.51 m (not monotone: the saturated lateral
+/// command bounds the cycle), the switch-on leaves 8.4 m in [30, 45) s and a residual cycle of
+/// 0.57 m (x) / 0.85 m (y) over [75, 90) s.
 #[test]
-#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.96 .. 10.02, 4.49, 9.62 m), residual 0.58 / 0.68 m over [75, 90) s after the switch-on (README)"]
+#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.98, 4.07, 10.02, 8.88, 2.92, 10.51 m), residual 0.57 / 0.85 m over [75, 90) s after the switch-on (README)"]
 fn fig11_grows_then_converges_after_switch_on() {
     let runs = fig11_runs();
     let rep = fig11_report(runs);
