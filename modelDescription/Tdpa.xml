@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{a64d84be-7eab-8e6b-b403-f2ad55a0ff2d}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{300ae4c5-7adc-8f45-8a11-4d8a285da6fd}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -115,7 +115,7 @@
     <ScalarVariable name="f_eps" valueReference="20" description="Vanishing-effort guard: beta is not reported when |f| &lt;= f_eps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0" max="1000000000" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="pc_safety" valueReference="21" description="Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |P| (the applied effort may be the model&apos;s scaled by 1 +- sigma; 0 = trust it exactly)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pc_safety" valueReference="21" description="Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |P| + e |v|, e the effort error measured on the recent commands (0 = trust the model exactly)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="10" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="budget" valueReference="22" description="Energy accounting: 0 = paper-literal (no initial storage), 1 = initial storage E0 = d0 max(0, f(0).e) from the initial offset (energy tank)" causality="parameter" variability="fixed" initial="exact">
@@ -124,290 +124,300 @@
     <ScalarVariable name="E0_scale" valueReference="23" description="Scale of the initial storage E0 (1 = the rule as stated; for studies)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inputs_at_step_end" valueReference="24" description="Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model_err_slope" valueReference="24" description="Study of model error: the effort model&apos;s slopes as the PC sees them are scaled by 1 + model_err_slope (0 = exact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-0.9" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="model_err_offset" valueReference="25" description="Study of model error: the effort line as the PC sees it is shifted by model_err_offset |f| (0 = exact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="model_err_lag" valueReference="26" description="Study of model error: the published effort reaches the PC through a first-order lag of this time constant (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="model_err_noise" valueReference="27" description="Study of model error: seeded white noise of standard deviation model_err_noise |f| on the effort the PC sees (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="model_err_seed" valueReference="28" description="Study of model error: seed of the noise" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="inputs_at_step_end" valueReference="29" description="Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="landing_enabled" valueReference="25" description="Landing state machine active (false: hold h_des = h_platform + h_sync, the paper&apos;s Fig. 11)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="landing_enabled" valueReference="30" description="Landing state machine active (false: hold h_des = h_platform + h_sync, the paper&apos;s Fig. 11)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="h_platform" valueReference="26" description="Height of the platform surface above the runway (must match the ground vehicle&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_platform" valueReference="31" description="Height of the platform surface above the runway (must match the ground vehicle&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="20" start="1.75"/>
     </ScalarVariable>
-    <ScalarVariable name="h_app" valueReference="27" description="APPROACH height above the platform" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_app" valueReference="32" description="APPROACH height above the platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="500" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="h_sync" valueReference="28" description="SYNC (formation) height above the platform" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_sync" valueReference="33" description="SYNC (formation) height above the platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="h_flare" valueReference="29" description="Height above the platform at which the flare gate is evaluated" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_flare" valueReference="34" description="Height above the platform at which the flare gate is evaluated" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="50" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="r_sync" valueReference="30" description="APPROACH -&gt; SYNC when the horizontal distance is below r_sync" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_sync" valueReference="35" description="APPROACH -&gt; SYNC when the horizontal distance is below r_sync" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="r_descent" valueReference="31" description="SYNC -&gt; DESCENT needs the distance below r_descent ..." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_descent" valueReference="36" description="SYNC -&gt; DESCENT needs the distance below r_descent ..." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="v_descent" valueReference="32" description="... and the relative speed below v_descent ..." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_descent" valueReference="37" description="... and the relative speed below v_descent ..." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="100" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="t_descent" valueReference="33" description="... for t_descent" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_descent" valueReference="38" description="... for t_descent" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="descent_rate" valueReference="34" description="Ramp rate of h_des in DESCENT" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="descent_rate" valueReference="39" description="Ramp rate of h_des in DESCENT" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="20" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="r_abort" valueReference="35" description="DESCENT -&gt; RETRY when the distance exceeds r_abort" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_abort" valueReference="40" description="DESCENT -&gt; RETRY when the distance exceeds r_abort" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="gate_x" valueReference="36" description="Flare gate bound on |x_rel|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gate_x" valueReference="41" description="Flare gate bound on |x_rel|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="gate_y" valueReference="37" description="Flare gate bound on |y_rel|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gate_y" valueReference="42" description="Flare gate bound on |y_rel|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gate_v" valueReference="38" description="Flare gate bound on the relative horizontal speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gate_v" valueReference="43" description="Flare gate bound on the relative horizontal speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gate_phi" valueReference="39" description="Flare gate bound on |roll|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gate_phi" valueReference="44" description="Flare gate bound on |roll|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0" max="1.5707963267948966" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="gate_h_tol" valueReference="40" description="The gate is evaluated once h_rel &lt;= h_flare + gate_h_tol" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gate_h_tol" valueReference="45" description="The gate is evaluated once h_rel &lt;= h_flare + gate_h_tol" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="final_sink_rate" valueReference="41" description="Ramp rate of h_des in FINAL" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="final_sink_rate" valueReference="46" description="Ramp rate of h_des in FINAL" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="20" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="h_final_below" valueReference="42" description="FINAL ramps h_des to h_platform - h_final_below (aim below the surface)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_final_below" valueReference="47" description="FINAL ramps h_des to h_platform - h_final_below (aim below the surface)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="touch_x" valueReference="43" description="Touchdown bound on |x_rel|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="touch_x" valueReference="48" description="Touchdown bound on |x_rel|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="touch_y" valueReference="44" description="Touchdown bound on |y_rel|" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="touch_y" valueReference="49" description="Touchdown bound on |y_rel|" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="h_commit" valueReference="45" description="Below h_commit a violated bound no longer triggers a go-around" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_commit" valueReference="50" description="Below h_commit a violated bound no longer triggers a go-around" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="h_touch" valueReference="46" description="Touchdown when h_rel &lt;= h_touch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_touch" valueReference="51" description="Touchdown when h_rel &lt;= h_touch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="climb_rate" valueReference="47" description="Rate of h_des in APPROACH, SYNC and RETRY" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="climb_rate" valueReference="52" description="Rate of h_des in APPROACH, SYNC and RETRY" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="retry_h_tol" valueReference="48" description="RETRY -&gt; SYNC when h_rel &gt;= h_sync - retry_h_tol" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="retry_h_tol" valueReference="53" description="RETRY -&gt; SYNC when h_rel &gt;= h_sync - retry_h_tol" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="x" valueReference="49" description="Own position along the runway (north)" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="54" description="Own position along the runway (north)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y" valueReference="50" description="Own position across the runway (east)" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="55" description="Own position across the runway (east)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h" valueReference="51" description="Own height above the runway" causality="input" variability="continuous">
+    <ScalarVariable name="h" valueReference="56" description="Own height above the runway" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h_dot" valueReference="52" description="Own climb rate" causality="input" variability="continuous">
+    <ScalarVariable name="h_dot" valueReference="57" description="Own climb rate" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vx" valueReference="53" description="Own ground velocity x" causality="input" variability="continuous">
+    <ScalarVariable name="vx" valueReference="58" description="Own ground velocity x" causality="input" variability="continuous">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="vy" valueReference="54" description="Own ground velocity y" causality="input" variability="continuous">
+    <ScalarVariable name="vy" valueReference="59" description="Own ground velocity y" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k" valueReference="55" description="Own ground speed (the measured flow of the own input port)" causality="input" variability="continuous">
+    <ScalarVariable name="V_k" valueReference="60" description="Own ground speed (the measured flow of the own input port)" causality="input" variability="continuous">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="chi" valueReference="56" description="Own course (direction of the effort vector)" causality="input" variability="continuous">
+    <ScalarVariable name="chi" valueReference="61" description="Own course (direction of the effort vector)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="57" description="Own roll angle (flare gate)" causality="input" variability="continuous">
+    <ScalarVariable name="phi" valueReference="62" description="Own roll angle (flare gate)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f" valueReference="58" description="Effort line at the held command: f(V&apos;) = clamp(f + df_dV (V&apos; - V_k_des), f_min, f_max); aircraft: T_line (the thrust command T_cmd with the speed-path limits removed), ground: f_est" causality="input" variability="continuous">
+    <ScalarVariable name="f" valueReference="63" description="Effort line at the held command: f(V&apos;) = clamp(f + df_dV (V&apos; - V_k_des), f_min, f_max); aircraft: T_line (the thrust command T_cmd with the speed-path limits removed), ground: f_est" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_min" valueReference="59" description="Lower bound of the effort over all speed commands (aircraft: T_cmd_lo; the default means none)" causality="input" variability="continuous">
+    <ScalarVariable name="f_min" valueReference="64" description="Lower bound of the effort over all speed commands (aircraft: T_cmd_lo; the default means none)" causality="input" variability="continuous">
       <Real unit="N" start="-1000000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="f_max" valueReference="60" description="Upper bound of the effort over all speed commands (aircraft: T_cmd_hi; the default means none)" causality="input" variability="continuous">
+    <ScalarVariable name="f_max" valueReference="65" description="Upper bound of the effort over all speed commands (aircraft: T_cmd_hi; the default means none)" causality="input" variability="continuous">
       <Real unit="N" start="1000000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="df_min_dh" valueReference="61" description="Slope of f_min with respect to h_des (aircraft: dT_cmd_lo_dh)" causality="input" variability="continuous">
+    <ScalarVariable name="df_min_dh" valueReference="66" description="Slope of f_min with respect to h_des (aircraft: dT_cmd_lo_dh)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_max_dh" valueReference="62" description="Slope of f_max with respect to h_des (aircraft: dT_cmd_hi_dh)" causality="input" variability="continuous">
+    <ScalarVariable name="df_max_dh" valueReference="67" description="Slope of f_max with respect to h_des (aircraft: dT_cmd_hi_dh)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_dV" valueReference="63" description="Slope of the effort line with respect to V_k_des (aircraft: dT_line_dV)" causality="input" variability="continuous">
+    <ScalarVariable name="df_dV" valueReference="68" description="Slope of the effort line with respect to V_k_des (aircraft: dT_line_dV)" causality="input" variability="continuous">
       <Real unit="N.s/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_dh" valueReference="64" description="Slope of the effort line with respect to h_des (aircraft: dT_line_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
+    <ScalarVariable name="df_dh" valueReference="69" description="Slope of the effort line with respect to h_des (aircraft: dT_line_dh; the landing state machine moves h_des in the same step as the speed command)" causality="input" variability="continuous">
       <Real unit="N/m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat" valueReference="65" description="Lateral effort at the held course command" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat" valueReference="70" description="Lateral effort at the held course command" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="df_lat_dchi" valueReference="66" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
+    <ScalarVariable name="df_lat_dchi" valueReference="71" description="Slope of the lateral effort with respect to chi_des" causality="input" variability="continuous">
       <Real unit="N/rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_trim" valueReference="67" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
+    <ScalarVariable name="f_trim" valueReference="72" description="Trim effort at the present state (deviation mode only)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_applied" valueReference="68" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
+    <ScalarVariable name="f_applied" valueReference="73" description="Effort the vehicle actually applied for the previous command (T_cmd_applied / f_est_applied)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_applied" valueReference="69" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat_applied" valueReference="74" description="Lateral effort actually applied for the previous command (2-D margin)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_r" valueReference="70" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
+    <ScalarVariable name="x_r" valueReference="75" description="Partner&apos;s delayed position x (packet)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_r" valueReference="71" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
+    <ScalarVariable name="y_r" valueReference="76" description="Partner&apos;s delayed position y" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vx_r" valueReference="72" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
+    <ScalarVariable name="vx_r" valueReference="77" description="Partner&apos;s delayed velocity x" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="vy_r" valueReference="73" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
+    <ScalarVariable name="vy_r" valueReference="78" description="Partner&apos;s delayed velocity y" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_r" valueReference="74" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
+    <ScalarVariable name="V_r" valueReference="79" description="Partner&apos;s delayed ground speed (cancels in eqs. 18, 19; informational)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_r" valueReference="75" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
+    <ScalarVariable name="f_r" valueReference="80" description="Partner&apos;s delayed effort of its command (scalar port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_r" valueReference="76" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
+    <ScalarVariable name="f_lat_r" valueReference="81" description="Partner&apos;s delayed lateral effort" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_r" valueReference="77" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
+    <ScalarVariable name="fx_r" valueReference="82" description="Partner&apos;s delayed effort vector x (2-D port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_r" valueReference="78" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
+    <ScalarVariable name="fy_r" valueReference="83" description="Partner&apos;s delayed effort vector y (2-D port)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="e_in_r" valueReference="79" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
+    <ScalarVariable name="e_in_r" valueReference="84" description="Partner&apos;s cumulative input energy of the TDPN this vehicle consumes" causality="input" variability="continuous">
       <Real unit="J" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="epoch_r" valueReference="80" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
+    <ScalarVariable name="epoch_r" valueReference="85" description="Partner&apos;s energy-account epoch" causality="input" variability="continuous">
       <Real unit="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_sent_r" valueReference="81" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
+    <ScalarVariable name="t_sent_r" valueReference="86" description="Send time of the partner&apos;s held packet" causality="input" variability="continuous">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="valid_r" valueReference="82" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
+    <ScalarVariable name="valid_r" valueReference="87" description="The channel holds a packet (channel output valid)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="tdpa_on" valueReference="83" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
+    <ScalarVariable name="tdpa_on" valueReference="88" description="PO/PC acts (a rising edge starts a new energy epoch on both sides)" causality="input" variability="discrete">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k_des" valueReference="84" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_k_des" valueReference="89" description="Ground-speed command after the PC (v_land + v)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi_des" valueReference="85" description="Course command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi_des" valueReference="90" description="Course command" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="h_des" valueReference="86" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_des" valueReference="91" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="phase" valueReference="87" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="phase" valueReference="92" description="Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_retry" valueReference="88" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_retry" valueReference="93" description="Number of go-arounds" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="89" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="landed" valueReference="94" description="Landing phase LANDED" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="e_in" valueReference="90" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="e_in" valueReference="95" description="Packet: own cumulative input energy (eq. 6) of the TDPN this vehicle produces" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="epoch" valueReference="91" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="epoch" valueReference="96" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="f_pred" valueReference="92" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_pred" valueReference="97" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_pred" valueReference="93" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_lat_pred" valueReference="98" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_pred" valueReference="94" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fx_pred" valueReference="99" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_pred" valueReference="95" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fy_pred" valueReference="100" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="x_rel_hat" valueReference="96" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_rel_hat" valueReference="101" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_rel_hat" valueReference="97" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_rel_hat" valueReference="102" description="Extrapolated relative position y_g - y_a" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="age" valueReference="98" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="age" valueReference="103" description="Measured age of the held packet used in the extrapolation" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_hat" valueReference="99" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_hat" valueReference="104" description="Ground-speed command before the PC (after Z_sat)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi_hat" valueReference="100" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi_hat" valueReference="105" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="W" valueReference="101" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W" valueReference="106" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="102" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="107" description="Adaptive damping of the PC: v = v_hat - beta f" causality="output" variability="continuous" initial="calculated">
       <Real unit="(m/s)/N"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda" valueReference="103" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lambda" valueReference="108" description="Effort ratio of the exact PC (1 = unmodified)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_in" valueReference="104" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_in" valueReference="109" description="Received input energy of the consumed TDPN (held, this epoch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_out" valueReference="105" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_out" valueReference="110" description="Output energy on the unmodified command, eq. 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_out_sent" valueReference="106" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_out_sent" valueReference="111" description="Output energy of the commands sent, with their predicted effort" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_pc" valueReference="107" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_pc" valueReference="112" description="Energy dissipated by the PC, E_out - E_out_sent (eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E0" valueReference="108" description="Initial storage of the consumed TDPN in this epoch (0 when budget = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E0" valueReference="113" description="Initial storage of the consumed TDPN in this epoch (0 when budget = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="pc_active" valueReference="109" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="pc_active" valueReference="114" description="The PC modified the command at this step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="margin" valueReference="110" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="margin" valueReference="115" description="Passivity margin from applied quantities: E_in - output energy of (applied effort, command sent)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="margin_pred" valueReference="111" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="margin_pred" valueReference="116" description="Passivity margin from the predicted effort: E_in - E_out_sent" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="n_pc" valueReference="112" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_pc" valueReference="117" description="Steps with the PC active" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_incomplete" valueReference="113" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_incomplete" valueReference="118" description="Steps where the PC could not meet its energy target (rounding level)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_guard" valueReference="114" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_guard" valueReference="119" description="Steps where the PC acted with a vanishing effort |f| &lt;= f_eps" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="n_resets" valueReference="115" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="n_resets" valueReference="120" description="Resets of the energy accounts (epoch changes)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
@@ -435,13 +445,13 @@
       <Unknown index="114"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
@@ -469,6 +479,11 @@
       <Unknown index="114"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

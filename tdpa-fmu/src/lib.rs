@@ -13,6 +13,7 @@
 pub mod coop;
 pub mod epoch;
 pub mod landing;
+pub mod model_error;
 pub mod popc;
 pub mod port;
 
@@ -20,6 +21,7 @@ use coop::{Envelope, Pid, PidGains};
 use epoch::{Epoch, epoch_from_lane};
 use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
 use landing::{LandingParams, LandingSm};
+use model_error::{EffortError, EffortErrorParams};
 use popc::{Accounts, PcInput, PcSettings, pc_step};
 use port::{Effort, EffortModel, PortKind, power_in, power_of};
 use serde::{Deserialize, Serialize};
@@ -49,6 +51,8 @@ pub struct Params {
     pub e0_scale: f64,
     pub inputs_at_step_end: bool,
     pub landing: LandingParams,
+    /// Perturbation of the effort model the PC sees (studies; zero = exact).
+    pub model_err: EffortErrorParams,
 }
 
 /// Inputs. Own vehicle state and effort model, the partner's held packet, the switch.
@@ -125,7 +129,11 @@ pub struct State {
     pub x_clip: i8,
     /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle).
     pub pending_applied: Option<(f64, f64)>,
+    /// Measured effort-model error: the largest |applied - predicted| effort of the recent commands,
+    /// fading with [`F_ERR_MEMORY`], N.
+    pub f_err: f64,
     pub landing: LandingSm,
+    pub model_err: EffortError,
 }
 
 /// Outputs.
@@ -173,6 +181,9 @@ pub struct Tdpa {
     pub s: State,
     pub y: Outputs,
 }
+
+/// Memory of the measured effort-model error (its fading time constant), s.
+pub const F_ERR_MEMORY: f64 = 1.0;
 
 fn count(n: i32) -> i32 {
     n.saturating_add(1)
@@ -588,7 +599,7 @@ impl Model for Tdpa {
         .range(0.0, 1e9);
         t.real_parameter(
             "pc_safety",
-            "Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |P| (the applied effort may be the model's scaled by 1 +- sigma; 0 = trust it exactly)",
+            "Relative effort uncertainty sigma of the PC: a modified command is sized with the power P + sigma |P| + e |v|, e the effort error measured on the recent commands (0 = trust the model exactly)",
             |m| m.p.pc_safety,
             |m, v| m.p.pc_safety = v,
         )
@@ -612,6 +623,49 @@ impl Model for Tdpa {
         .unit("1")
         .start(1.0)
         .range(0.0, 100.0);
+        t.real_parameter(
+            "model_err_slope",
+            "Study of model error: the effort model's slopes as the PC sees them are scaled by 1 + model_err_slope (0 = exact)",
+            |m| m.p.model_err.slope,
+            |m, v| m.p.model_err.slope = v,
+        )
+        .unit("1")
+        .start(0.0)
+        .range(-0.9, 10.0);
+        t.real_parameter(
+            "model_err_offset",
+            "Study of model error: the effort line as the PC sees it is shifted by model_err_offset |f| (0 = exact)",
+            |m| m.p.model_err.offset,
+            |m, v| m.p.model_err.offset = v,
+        )
+        .unit("1")
+        .start(0.0)
+        .range(-10.0, 10.0);
+        t.real_parameter(
+            "model_err_lag",
+            "Study of model error: the published effort reaches the PC through a first-order lag of this time constant (0 = none)",
+            |m| m.p.model_err.lag,
+            |m, v| m.p.model_err.lag = v,
+        )
+        .unit("s")
+        .start(0.0)
+        .range(0.0, 10.0);
+        t.real_parameter(
+            "model_err_noise",
+            "Study of model error: seeded white noise of standard deviation model_err_noise |f| on the effort the PC sees (0 = none)",
+            |m| m.p.model_err.noise,
+            |m, v| m.p.model_err.noise = v,
+        )
+        .unit("1")
+        .start(0.0)
+        .range(0.0, 10.0);
+        t.integer_parameter(
+            "model_err_seed",
+            "Study of model error: seed of the noise",
+            |m| m.p.model_err.seed,
+            |m, v| m.p.model_err.seed = v,
+        )
+        .start_int(1);
         t.boolean_parameter("inputs_at_step_end", "Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r", |m| m.p.inputs_at_step_end, |m, v| m.p.inputs_at_step_end = v)
             .start_bool(false);
         landing::declare_parameters(t);
@@ -1037,6 +1091,7 @@ impl Model for Tdpa {
             v_sent: self.p.v_land,
             chi_sent: 0.0,
             landing: LandingSm::new(&self.p.landing, self.p.side == 0),
+            model_err: EffortError::new(&self.p.model_err),
             ..State::default()
         };
         self.y = Outputs {
@@ -1096,6 +1151,18 @@ impl Model for Tdpa {
             };
             let p = power_of(kind, &e, self.s.v_sent, self.s.chi_sent, v_land);
             self.s.acc.e_out_applied += dt_prev * p.max(0.0);
+            // The model's error on that command, measured: it bounds the next command's error when the
+            // error varies slowly (offset, slope, lag), and fades so that a past transient is forgotten.
+            let err = match kind {
+                PortKind::Scalar => (fl - self.y.f_pred).abs(),
+                PortKind::Vector => (fl - self.y.f_pred).hypot(fn_ - self.y.f_lat_pred),
+            };
+            let fade = (-dt_prev / F_ERR_MEMORY).exp();
+            self.s.f_err = if err.is_finite() {
+                err.max(fade * self.s.f_err)
+            } else {
+                self.s.f_err
+            };
         }
 
         // 4. Input energy of the own port (eq. 6): partner's delayed effort times own measured flow.
@@ -1142,7 +1209,10 @@ impl Model for Tdpa {
 
         // 7. Observer and exact PC (eqs. 12-17), with the initial storage fixed at the first step of the
         //    epoch that knows the partner's position.
-        let model = self.effort_model();
+        let model = self
+            .s
+            .model_err
+            .perturb(&self.p.model_err, self.effort_model(), dt);
         if !self.s.acc.e0_set && held.valid {
             self.s.acc.e0_set = true;
             if self.p.budget == 1 {
@@ -1164,6 +1234,11 @@ impl Model for Tdpa {
                 dt,
                 enabled: self.u.tdpa_on,
                 settings: &settings,
+                f_err: if self.p.pc_safety > 0.0 {
+                    self.s.f_err
+                } else {
+                    0.0
+                },
             },
         );
 

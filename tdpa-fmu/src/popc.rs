@@ -23,8 +23,9 @@
 //! minimum thrust) the path goes to the zero flow, v = λ v̂: with a constant effort that is eq. 16
 //! literally, β = -W/(ΔT f^2).
 //!
-//! Along the path it takes the point nearest û whose power P satisfies ΔT max(P, 0) <= max(W_avail, 0),
-//! W_avail = E_in,received - E_out,sent(k - 1): a scan from û brackets the crossing, a safeguarded
+//! Along the path it takes the point nearest û whose pessimistic power P + sigma |P| + e |v| (see
+//! [`PcSettings::safety`], [`PcInput::f_err`]) satisfies ΔT max(P, 0) <= max(W_avail, 0),
+//! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied)(k - 1): a scan from û brackets the crossing, a safeguarded
 //! regula falsi refines it keeping P(lo) <= target, so the inequality holds as evaluated in floating
 //! point. No cap is applied to the correction; the only steps where the target can be missed are those
 //! where even the path's end has a (rounding-level) positive power: the flow-scaling path (exactly zero
@@ -354,6 +355,9 @@ pub struct PcInput<'a> {
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
     pub settings: &'a PcSettings,
+    /// Effort error the PC allows for on top of the relative one (the model error measured on the
+    /// recent commands), N: the pessimistic power adds f_err |v|.
+    pub f_err: f64,
 }
 
 /// One observer + controller step on the consumed TDPN. Updates E_out and E_out,sent.
@@ -367,6 +371,7 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         dt,
         enabled,
         settings,
+        f_err,
     } = *inp;
     let p_hat = power_out(kind, model, v_hat, chi_hat, v_land);
     let e_pc_prev = acc.e_pc();
@@ -388,14 +393,19 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     // Sized with the pessimistic power, a command's energy fits even when the applied effort is its
     // model's scaled by 1 +- sigma. The trigger fires whenever W < -eps does: W(k) = credit -
     // E_out,sent(k - 1) - ΔT max(P̂, 0), and pess(û) >= P̂.
-    let pess = |v: f64, c: f64| power_pessimistic(kind, model, v, c, v_land, settings.safety);
-    let trigger =
-        acc.credit() - acc.e_out_sent - dt * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
+    let pess = |v: f64, c: f64| {
+        let fl = flow_out(kind, v, c, v_land);
+        power_pessimistic(kind, model, v, c, v_land, settings.safety) + f_err * fl[0].hypot(fl[1])
+    };
+    // The energy already out: the larger of the predicted and the applied count (the vehicle's applied
+    // effort with the commands sent, known up to k - 1), so a model error costs one step, not the sum.
+    let spent = acc.e_out_sent.max(acc.e_out_applied);
+    let trigger = acc.credit() - spent - dt * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
     if enabled && trigger {
         // Energy available for this step's output: what entered minus what has left so far. A deficit
         // (only possible within eps, or after an incomplete step) cannot be paid back with negative
         // power under eq. 7's positive-part bookkeeping, so the target is at least "no output power".
-        let avail = (acc.credit() - acc.e_out_sent).max(0.0);
+        let avail = (acc.credit() - spent).max(0.0);
         let target = avail / dt;
         let mut path = choose_path(kind, model, v_hat, chi_hat, v_land, settings);
         let power = |path: &Path, l: f64| {
@@ -476,6 +486,7 @@ mod tests {
             dt: 0.01,
             enabled: true,
             settings: s,
+            f_err: 0.0,
         }
     }
 
@@ -585,7 +596,6 @@ mod tests {
     fn initial_budget_is_the_own_effort_s_work_over_the_offset_towards_the_partner() {
         // Aircraft 200 m behind and 10 m beside the partner, 7.6 N of thrust along x: E0 = d0 f.e.
         let rel = [200.0, 10.0];
-        let d0 = 200.0f64.hypot(10.0);
         let e0 = initial_budget(rel, [7.6, 0.0]);
         assert!((e0 - 7.6 * 200.0).abs() < 1e-9, "{e0}");
         assert!((initial_budget(rel, [7.6, 1.0]) - (7.6 * 200.0 + 10.0)).abs() < 1e-9);
@@ -594,7 +604,6 @@ mod tests {
         // No offset or no data: no storage.
         assert_eq!(initial_budget([0.0, 0.0], [7.6, 0.0]), 0.0);
         assert_eq!(initial_budget([f64::NAN, 0.0], [7.6, 0.0]), 0.0);
-        assert!(d0 > 200.0);
     }
 
     #[test]
@@ -638,6 +647,51 @@ mod tests {
         };
         let o = pc_step(&mut b, &input(&m, 25.0, &PcSettings::default()));
         assert!(0.01 * 1.2 * m.long(o.v) * (o.v - 20.0) > 0.2);
+    }
+
+    #[test]
+    fn a_measured_absolute_effort_error_is_allowed_for() {
+        // The vehicle applies 3 N more than its model says (an offset); with f_err = 3 N the energy
+        // it really takes fits what is available, without it the same error overdraws.
+        let s = PcSettings::default();
+        let m = model(12.0, 5.5);
+        let applied = |o: &PcOut| 0.01 * (m.long(o.v) + 3.0) * (o.v - 20.0);
+        let mut a = Accounts {
+            e_in_r: 0.2,
+            ..Default::default()
+        };
+        let o = pc_step(
+            &mut a,
+            &PcInput {
+                f_err: 3.0,
+                ..input(&m, 25.0, &s)
+            },
+        );
+        assert!(o.active && applied(&o) <= 0.2 + 1e-12, "{}", applied(&o));
+        let mut b = Accounts {
+            e_in_r: 0.2,
+            ..Default::default()
+        };
+        let o = pc_step(&mut b, &input(&m, 25.0, &s));
+        assert!(applied(&o) > 0.2);
+    }
+
+    #[test]
+    fn the_count_of_spent_energy_is_the_applied_one_when_larger() {
+        // The previous command took more than predicted (applied 0.5 J, predicted 0.3 J): only
+        // E_in - 0.5 J remains for this step.
+        let s = PcSettings::default();
+        let m = model(12.0, 5.5);
+        let mut a = Accounts {
+            e_in_r: 0.6,
+            e_out: 0.3,
+            e_out_sent: 0.3,
+            e_out_applied: 0.5,
+            ..Default::default()
+        };
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active);
+        assert!((0.01 * o.p_sent - 0.1).abs() < 1e-12, "{}", 0.01 * o.p_sent);
     }
 
     #[test]
@@ -705,6 +759,7 @@ mod tests {
             dt: 0.01,
             enabled: true,
             settings: &s,
+            f_err: 0.0,
         };
         let o = pc_step(&mut a, &inp);
         assert!(o.active && !o.incomplete);
