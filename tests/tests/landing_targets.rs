@@ -286,8 +286,8 @@ fn tdpa_off_never_touches_down_at_0_9_s() {
 }
 
 /// R4 and R8 in still air: with the PO/PC it lands within every limit at every delay 0.1-0.9 s with at
-/// most one retry, within 1.3 T0, and at 0.9 s within 1.15 T0 (the paper: about 45 s, with TDPA
-/// enabling the landing); the margin on the applied quantities (E_in + E0 - output energy of the
+/// most one retry, a touchdown sink of at most 0.25 m/s, within 1.3 T0, and at 0.9 s within 1.15 T0
+/// and in 30-70 s (the paper: about 45 s, with TDPA enabling the landing); the margin on the applied quantities (E_in + E0 - output energy of the
 /// commands sent with the applied effort) never goes below -eps.
 #[test]
 fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
@@ -297,6 +297,8 @@ fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
     eprintln!("{tab}");
     for r in runs {
         assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
+        // Still air: far from the 0.5 m/s sink limit (measured 0.14 m/s).
+        assert!(r.dvz_td <= 0.25, "R4 sink {}\n{tab}", r.label);
         let t = r.t_land.expect("lands");
         assert!(t <= 1.3 * t0, "R4 1.3 T0: {}\n{tab}", r.label);
         assert!(
@@ -307,6 +309,10 @@ fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
     }
     let t09 = runs[8].t_land.expect("lands at 0.9 s");
     assert!(t09 <= 1.15 * t0, "R4 0.9 s: {t09} vs T0 {t0}\n{tab}");
+    assert!(
+        (30.0..=70.0).contains(&t09),
+        "R4 t_land(0.9) = {t09}\n{tab}"
+    );
 }
 
 /// R5 (paper Fig. 10, top): at 0.1 s the PO/PC is almost negligible: TDPA on lands within 1.05 T0 and
@@ -346,7 +352,8 @@ fn at_0_9_s_the_pc_acts_permanently() {
 }
 
 /// Light turbulence (`fig9.ssv`, the touchdown study's cell): with the PO/PC the aircraft reaches the
-/// platform at every delay with at most one retry and never crashes, and stays passive. Not met with
+/// platform at every delay with at most one retry and never crashes, and stays passive; at 0.9 s it
+/// lands in 30-70 s with the PC acting on more than 30 % of the steps (R6). Not met with
 /// the fidelity defaults: at 0.3 s (seed 1) the touchdown sinks at 1.27 m/s, a crash (also 1.18 m/s with
 /// a 1 m/s descent ramp; with 0.75 m/s the 0.6 s run sinks at 1.26 m/s): without flare control the
 /// sink near the platform is the gusts' (README). Passivity in turbulence is asserted by
@@ -369,6 +376,12 @@ fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
             r.label
         );
     }
+    let t09 = runs[8].t_land.expect("lands at 0.9 s");
+    assert!(
+        (30.0..=70.0).contains(&t09),
+        "R4 t_land(0.9) = {t09}\n{tab}"
+    );
+    assert!(runs[8].duty_a > 0.3, "R6 PC duty\n{tab}");
 }
 
 /// R4 in full: every touchdown within the landing limits, in light turbulence (`fig9.ssv`). Not
@@ -573,13 +586,21 @@ fn fig11_grows_then_converges_after_switch_on() {
     assert!(peak(s, "ugv.dy", 75.0, 90.0) < 0.3, "R7 y\n{rep}");
 }
 
-/// R8 in Fig. 11: from the switch-on epoch on, the applied-quantity margin of both ports never goes
-/// below -eps, with either port (the scalar port is reported beside the default).
+/// R7 as the reference table states it, and R8, in Fig. 11: with the default 2-D port the peak in
+/// [20, 30) s exceeds the one in [5, 15) s (growth), |x_rel| and |y_rel| stay below 1 m over [75, 90) s
+/// (measured 0.57 / 0.85 m); from the switch-on epoch on, the applied-quantity margin of both ports
+/// never goes below -eps, with either port (the scalar port is reported beside the default).
 #[test]
-fn fig11_stays_passive_after_switch_on() {
+fn fig11_grows_settles_within_1_m_and_stays_passive() {
     let runs = fig11_runs();
     let rep = fig11_report(runs);
     eprintln!("{rep}");
+    let s = &runs[0].series;
+    let early = peak(s, "ugv.dx", 5.0, 15.0).max(peak(s, "ugv.dy", 5.0, 15.0));
+    let late = peak(s, "ugv.dx", 20.0, 30.0).max(peak(s, "ugv.dy", 20.0, 30.0));
+    assert!(late > early, "R7 growth\n{rep}");
+    assert!(peak(s, "ugv.dx", 75.0, 90.0) < 1.0, "R7 x\n{rep}");
+    assert!(peak(s, "ugv.dy", 75.0, 90.0) < 1.0, "R7 y 2-D\n{rep}");
     for r in runs {
         assert!(
             r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
