@@ -276,7 +276,7 @@ fn tdpa_off_retries_then_lands_up_to_0_8_s_later_with_the_delay() {
 /// 39.0 s fails on |x_rel| = 0.50 m, and the second one at 56.0 s passes (|y_rel| 0.04 m): it lands
 /// at 63.0 s (README, "Reproducing the paper").
 #[test]
-#[ignore = "R3 not met in still air: TDPA off lands at 0.9 s after one retry (63.0 s); the unstable lateral mode grows too slowly from the approach's residual (README)"]
+#[ignore = "R3 not met in still air: TDPA off lands at 0.9 s after one retry (63.0 s); the lateral mode grows 2.2x per 15 s from the approach's 0.01-0.03 m residual, the along-track one is held to a 0.47 m cycle by TECS's speed-rate limit (README)"]
 fn tdpa_off_never_touches_down_at_0_9_s() {
     let runs = still(false);
     let tab = table(runs);
