@@ -10,6 +10,7 @@ use crate::forces::{
     AeroHeld, AeroModel, AirData, AirRef, SIGMA_SERIES_MAX, SigmaSeries, Surfaces, air_data_near,
     air_data_series,
 };
+use crate::ground_effect::GroundEffect;
 use crate::kinematics::{
     M3, State, V3, add_applied_loads, ix, mul, mul_t, rigid_body_kinematics, rot_body_to_ned,
 };
@@ -47,8 +48,18 @@ pub struct Held<'a> {
 
 impl<'a> Held<'a> {
     pub fn new(aero: &'a AeroModel, prop: &Propulsion, act: &Actuators) -> Self {
+        Self::with_ground_effect(aero, prop, act, &GroundEffect::FREE_AIR)
+    }
+
+    /// [`Held::new`] with the step's ground-effect factors.
+    pub fn with_ground_effect(
+        aero: &'a AeroModel,
+        prop: &Propulsion,
+        act: &Actuators,
+        ge: &GroundEffect,
+    ) -> Self {
         Held {
-            aero: aero.hold(&act.surfaces),
+            aero: aero.hold_ge(&act.surfaces, ge),
             prop_c0: prop.motor_term(act.delta_t),
         }
     }

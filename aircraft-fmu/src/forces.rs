@@ -405,6 +405,9 @@ pub struct AeroHeld<'a> {
     p_held: f64,
     r_held: f64,
     m_held: f64,
+    /// Ground-effect factors on the linear lift and on the induced drag (1 in free air).
+    k_lift: f64,
+    k_ind_ge: f64,
 }
 
 /// Specific aerodynamic force (body axes, N/kg) and the angular acceleration of the aerodynamic moment
@@ -465,7 +468,15 @@ impl AeroModel {
     /// Fold the held control-surface deflections in (once per internal step).
     #[inline]
     pub fn hold(&self, s: &Surfaces) -> AeroHeld<'_> {
+        self.hold_ge(s, &crate::ground_effect::GroundEffect::FREE_AIR)
+    }
+
+    /// [`AeroModel::hold`] with ground-effect factors for the step ([`crate::ground_effect`]).
+    #[inline]
+    pub fn hold_ge(&self, s: &Surfaces, ge: &crate::ground_effect::GroundEffect) -> AeroHeld<'_> {
         AeroHeld {
+            k_lift: ge.k_lift,
+            k_ind_ge: ge.k_induced,
             model: self,
             cl_held: self.c_l_delta_e * s.de,
             cd_held: self.c_d_p + self.c_d_delta_e * s.de,
@@ -493,11 +504,11 @@ impl AeroHeld<'_> {
         let qs_m = m.hrs_m * ad.v2;
         let w_m = qs_m * ad.inv_va;
         // Lift coefficient (eq. 4.9): C_lin + sigma (C_flat - C_lin), plus the elevator term.
-        let cl_lin = m.c_l_0 + m.c_l_alpha * alpha;
+        let cl_lin = self.k_lift * (m.c_l_0 + m.c_l_alpha * alpha);
         let flat = 2.0 * alpha.signum() * sa * sa * ca;
         let c_l0 = cl_lin + self.cl_held;
         let c_ls = flat - cl_lin;
-        let c_d = self.cd_held + m.k_ind * cl_lin * cl_lin;
+        let c_d = self.cd_held + self.k_ind_ge * m.k_ind * cl_lin * cl_lin;
         let lift_q = w_m * (m.clq * q);
         let lift0 = qs_m * c_l0 + lift_q;
         let lift_s = qs_m * c_ls;

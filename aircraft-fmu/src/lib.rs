@@ -41,6 +41,7 @@
 pub mod dynamics;
 pub mod fastmath;
 pub mod forces;
+pub mod ground_effect;
 pub mod kinematics;
 pub mod lateral;
 pub mod params;
@@ -59,7 +60,7 @@ use lateral::{LateralOut, LateralParams, LateralState};
 use params::Airframe;
 use propulsion::Propulsion;
 use serde::{Deserialize, Serialize};
-use tecs::{TecsMeas, TecsOut, TecsParams, TecsState};
+use tecs::{HeightCmd, TecsMeas, TecsOut, TecsParams, TecsState};
 use trim::TrimTable;
 use wind::{Dryden, Gust};
 
@@ -97,6 +98,8 @@ pub struct Params {
     /// Height at which the Dryden scales are evaluated, m; 0: the current height.
     pub turb_h_ref: f64,
     pub gust: Gust,
+    /// Ground effect on lift and induced drag ([`ground_effect`]).
+    pub ground_effect: bool,
     // controllers
     pub tecs: TecsParams,
     pub thrust_hold: bool,
@@ -112,6 +115,21 @@ pub struct Inputs {
     pub chi_des: f64,
     /// Desired height above the runway, m.
     pub h_des: f64,
+    /// Rate of the commanded height trajectory (TECS feed-forward), m/s.
+    pub h_dot_des: f64,
+    /// Flare mode (the pitch loop's flare gains).
+    pub flare: bool,
+    /// The ground vehicle: platform surface height above the runway (m), signed horizontal distance of
+    /// the aircraft to the platform footprint's edge (m, > 0 over it), position (m), velocity (m/s),
+    /// heading (rad), and whether the aircraft has touched down on it (then it is carried).
+    pub h_platform_g: f64,
+    pub d_edge_g: f64,
+    pub x_g: f64,
+    pub y_g: f64,
+    pub vx_g: f64,
+    pub vy_g: f64,
+    pub psi_g: f64,
+    pub captured: bool,
 }
 
 /// The control law evaluated at the present instant (see the crate docs).
@@ -171,6 +189,14 @@ pub struct Aircraft {
     /// Trim at initialization (for outputs and tests).
     trim_thrust: f64,
     trim_residual: f64,
+    /// Ground-effect factors of the last step.
+    ge: ground_effect::GroundEffect,
+    /// Carried by the ground vehicle since the touchdown: the aircraft's position in the platform's
+    /// axes (along, across), m, and its height above the runway, m.
+    carried: Option<[f64; 3]>,
+    /// Model time at which the ground vehicle's position inputs were last written, s: the car's
+    /// position at an internal step is extrapolated from it with the car's velocity.
+    t_g_in: f64,
 }
 
 fn check_pos(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
@@ -230,6 +256,7 @@ impl Aircraft {
             ("FW_T_SINK_MIN", t.sink_min, "m/s"),
             ("FW_T_SINK_MAX", t.sink_max, "m/s"),
             ("FW_T_ALT_TC", t.alt_tc, "s"),
+            ("FL_VERT_ACC", t.fl_vert_acc, "m/s2"),
             ("FW_T_TAS_TC", t.tas_tc, "s"),
             ("FW_T_STE_R_TC", t.ste_r_tc, "s"),
             ("FW_T_SPD_R_TC", t.spd_r_tc, "s"),
@@ -257,6 +284,9 @@ impl Aircraft {
             ("FW_T_I_GAIN_PIT", t.i_gain_pit, "1/s"),
             ("FW_T_PTCH_DAMP", t.ptch_damp, "1"),
             ("FW_T_SPDWEIGHT", t.spdweight, "1"),
+            ("FL_PTCH_DAMP", t.fl_ptch_damp, "1"),
+            ("FL_SPDWEIGHT", t.fl_spdweight, "1"),
+            ("FL_ACC_K", t.fl_acc_k, "rad"),
             ("FW_T_SEB_R_FF", t.seb_r_ff, "1"),
             ("FW_T_I_THR_MAX", t.i_thr_max, "N"),
             ("ki_chi", l.ki_chi, "1/s"),
@@ -311,7 +341,7 @@ impl Aircraft {
     }
 
     /// Evaluate the control law at the present state, time `self.t`, for the coming step `dt`.
-    fn evaluate_law(&mut self, dt: f64, v_k_des: f64, chi_des: f64, h_des: f64) {
+    fn evaluate_law(&mut self, dt: f64, v_k_des: f64, chi_des: f64, hc: HeightCmd) {
         let x = &self.x;
         let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
         let v_ned = mul(&rot, [x[ix::U], x[ix::V], x[ix::W]]);
@@ -359,7 +389,7 @@ impl Aircraft {
         } else {
             None
         };
-        let to = tecs::evaluate(&self.p.tecs, &self.tecs, v_k_des, h_des, &meas, hold, dt);
+        let to = tecs::evaluate(&self.p.tecs, &self.tecs, v_k_des, &hc, &meas, hold, dt);
         let lo = lateral::evaluate(
             &self.p.lat,
             &self.lat,
@@ -397,15 +427,74 @@ impl Aircraft {
         self.line_cache.set(None);
     }
 
+    /// One step on the platform after the touchdown: the aircraft moves with the car (its position in
+    /// the platform's axes and its height are those of the first carried step), at the car's velocity,
+    /// with no rotation; the controllers stop and its efforts are zero (no energy crosses its port).
+    fn step_carried(&mut self, t: f64, dt: f64) -> StepOutcome {
+        let u = self.u;
+        let (sn, cs) = u.psi_g.sin_cos();
+        let x = &mut self.x;
+        let age0 = (t - self.t_g_in).max(0.0);
+        let off = *self.carried.get_or_insert_with(|| {
+            let (ex, ey) = (
+                x[ix::PN] - (u.x_g + u.vx_g * age0),
+                x[ix::PE] - (u.y_g + u.vy_g * age0),
+            );
+            [cs * ex + sn * ey, -sn * ex + cs * ey, u.h_platform_g]
+        });
+        // The car's position inputs are those of the communication point at t_g_in: carry the
+        // aircraft to the end of this internal step with the car's velocity.
+        let age = (t + dt - self.t_g_in).max(0.0);
+        let (xg, yg) = (u.x_g + u.vx_g * age, u.y_g + u.vy_g * age);
+        x[ix::PN] = xg + cs * off[0] - sn * off[1];
+        x[ix::PE] = yg + sn * off[0] + cs * off[1];
+        x[ix::PD] = -off[2];
+        let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
+        let v_ned = [u.vx_g, u.vy_g, 0.0];
+        for (i, k) in [ix::U, ix::V, ix::W].into_iter().enumerate() {
+            x[k] = rot[0][i] * v_ned[0] + rot[1][i] * v_ned[1] + rot[2][i] * v_ned[2];
+        }
+        for k in [ix::P, ix::Q, ix::R] {
+            x[k] = 0.0;
+        }
+        let law = &mut self.law;
+        law.v_ned = v_ned;
+        law.meas.h = off[2];
+        law.meas.h_dot = 0.0;
+        law.meas.v_k = u.vx_g.hypot(u.vy_g);
+        law.tecs.t_cmd = 0.0;
+        law.tecs.dt_cmd_dv = 0.0;
+        law.tecs.dt_cmd_dh = 0.0;
+        law.tecs.dt_cmd_dhdot = 0.0;
+        law.lat.f_lat_cmd = 0.0;
+        law.lat.df_lat_dchi = 0.0;
+        law.act.delta_t = 0.0;
+        self.t_cmd_applied = 0.0;
+        self.f_lat_cmd_applied = 0.0;
+        self.ge = ground_effect::GroundEffect::FREE_AIR;
+        self.line_cache.set(None);
+        self.law_stale = false;
+        self.inputs_written = false;
+        self.t = t + dt;
+        StepOutcome::Continue
+    }
+
     fn refresh_law(&mut self, dt: f64) {
-        let (v, c, h) = (self.u.v_k_des, self.u.chi_des, self.u.h_des);
-        self.evaluate_law(dt, v, c, h);
+        let hc = HeightCmd {
+            h_des: self.u.h_des,
+            h_dot_des: self.u.h_dot_des,
+            flare: self.u.flare,
+        };
+        self.evaluate_law(dt, self.u.v_k_des, self.u.chi_des, hc);
     }
 
     /// The thrust command over the whole range of speed commands (effort-model outputs, computed on read).
     fn effort_line(&self) -> tecs::EffortLine {
         if let Some(l) = self.line_cache.get() {
             return l;
+        }
+        if self.carried.is_some() {
+            return tecs::EffortLine::default();
         }
         let l = tecs::effort_line(
             &self.p.tecs,
@@ -512,6 +601,99 @@ impl Model for Aircraft {
         )
         .unit("m")
         .start(15.0);
+        t.real_input(
+            "h_dot_des",
+            "Rate of the commanded height trajectory, fed forward by TECS (0: PX4's law unchanged)",
+            |m| m.u.h_dot_des,
+            |m, v| {
+                m.u.h_dot_des = v;
+                m.mark_inputs();
+            },
+        )
+        .unit("m/s")
+        .start(0.0)
+        .range(-10.0, 10.0);
+        t.boolean_input(
+            "flare",
+            "Flare mode: the pitch loop tracks the height rate with the flare gains FL_PTCH_DAMP, FL_SPDWEIGHT",
+            |m| m.u.flare,
+            |m, v| {
+                m.u.flare = v;
+                m.mark_inputs();
+            },
+        )
+        .start_bool(false);
+        macro_rules! ground_input {
+            ($name:literal, $field:ident, $unit:literal, $start:expr, $desc:literal) => {
+                t.real_input($name, $desc, |m| m.u.$field, |m, v| m.u.$field = v)
+                    .unit($unit)
+                    .start($start);
+            };
+        }
+        ground_input!(
+            "h_platform_g",
+            h_platform_g,
+            "m",
+            0.0,
+            "Ground vehicle: platform surface height above the runway (ground effect, capture)"
+        );
+        ground_input!(
+            "d_edge_g",
+            d_edge_g,
+            "m",
+            -1000.0,
+            "Ground vehicle: signed horizontal distance of the aircraft to the platform footprint's edge, > 0 over the platform (ground effect; the default means far from it)"
+        );
+        t.real_input(
+            "x_g",
+            "Ground vehicle: platform centre along the runway (capture)",
+            |m| m.u.x_g,
+            |m, v| {
+                m.u.x_g = v;
+                m.t_g_in = m.t;
+            },
+        )
+        .unit("m")
+        .start(0.0);
+        t.real_input(
+            "y_g",
+            "Ground vehicle: platform centre to the right (capture)",
+            |m| m.u.y_g,
+            |m, v| {
+                m.u.y_g = v;
+                m.t_g_in = m.t;
+            },
+        )
+        .unit("m")
+        .start(0.0);
+        ground_input!(
+            "vx_g",
+            vx_g,
+            "m/s",
+            0.0,
+            "Ground vehicle: velocity along the runway (capture)"
+        );
+        ground_input!(
+            "vy_g",
+            vy_g,
+            "m/s",
+            0.0,
+            "Ground vehicle: velocity to the right (capture)"
+        );
+        ground_input!(
+            "psi_g",
+            psi_g,
+            "rad",
+            0.0,
+            "Ground vehicle: heading of the platform (capture)"
+        );
+        t.boolean_input(
+            "captured",
+            "The aircraft has touched down on the platform (the ground vehicle's latched touchdown): from then on it is carried by the platform",
+            |m| m.u.captured,
+            |m, v| m.u.captured = v,
+        )
+        .start_bool(false);
 
         // ---------------------------------------------------------------- outputs: motion
         t.real_output("x", "Position along the runway", |m| m.x[ix::PN])
@@ -637,6 +819,41 @@ impl Model for Aircraft {
             |m| m.effort_line().dt_hi_dh,
         )
         .unit("N/m");
+        t.real_output(
+            "dT_line_dhdot",
+            "Slope of T_line with respect to h_dot_des (0 while a height-rate limit acts)",
+            |m| m.effort_line().dt_line_dhdot,
+        )
+        .unit("N.s/m");
+        t.real_output(
+            "dT_cmd_lo_dhdot",
+            "Slope of T_cmd_lo with respect to h_dot_des",
+            |m| m.effort_line().dt_lo_dhdot,
+        )
+        .unit("N.s/m");
+        t.real_output(
+            "dT_cmd_hi_dhdot",
+            "Slope of T_cmd_hi with respect to h_dot_des",
+            |m| m.effort_line().dt_hi_dhdot,
+        )
+        .unit("N.s/m");
+        t.boolean_output(
+            "carried",
+            "Carried by the platform since the touchdown (the input captured became true)",
+            |m| m.carried.is_some(),
+        );
+        t.real_output(
+            "ge_k_lift",
+            "Ground-effect factor on the linear lift in the last step (1 in free air)",
+            |m| m.ge.k_lift,
+        )
+        .unit("1");
+        t.real_output(
+            "ge_k_induced",
+            "Ground-effect factor on the induced drag in the last step (McCormick's phi; 1 in free air)",
+            |m| m.ge.k_induced,
+        )
+        .unit("1");
         t.real_output(
             "T_cmd_applied",
             "Thrust command used in the first internal step of the last communication step",
@@ -914,6 +1131,13 @@ impl Model for Aircraft {
             |m, v| m.p.turb_seed = v,
         )
         .start_int(1);
+        t.boolean_parameter(
+            "ground_effect",
+            "Ground effect on lift and induced drag within about one span of the surface below (McCormick 1995; platform or road, blended over the span at the platform edge)",
+            |m| m.p.ground_effect,
+            |m, v| m.p.ground_effect = v,
+        )
+        .start_bool(true);
         t.real_parameter(
             "turb_h_ref",
             "Height at which the Dryden scales and intensities are evaluated; 0: the aircraft's current height (MIL-F-8785C low altitude, L_w = h)",
@@ -1078,6 +1302,42 @@ impl Model for Aircraft {
             "1",
             1.0
         );
+        t.real_parameter(
+            "FL_PTCH_DAMP",
+            "Flare: pitch damping gain on the height-rate error (replaces FW_T_PTCH_DAMP while flare is true)",
+            |m| m.p.tecs.fl_ptch_damp,
+            |m, v| m.p.tecs.fl_ptch_damp = v,
+        )
+        .unit("1")
+        .start(4.0)
+        .range(0.0, 20.0);
+        t.real_parameter(
+            "FL_ACC_K",
+            "Flare: pitch setpoint per unit (g) of vertical-acceleration error (acceleration feedback against gust-induced heave)",
+            |m| m.p.tecs.fl_acc_k,
+            |m, v| m.p.tecs.fl_acc_k = v,
+        )
+        .unit("rad")
+        .start(0.2)
+        .range(0.0, 10.0);
+        t.real_parameter(
+            "FL_VERT_ACC",
+            "Flare: pitch-setpoint rate limit as a vertical acceleration (replaces FW_T_VERT_ACC while flare is true)",
+            |m| m.p.tecs.fl_vert_acc,
+            |m, v| m.p.tecs.fl_vert_acc = v,
+        )
+        .unit("m/s2")
+        .start(100.0)
+        .range(0.1, 1000.0);
+        t.real_parameter(
+            "FL_SPDWEIGHT",
+            "Flare: TECS speed weight (replaces FW_T_SPDWEIGHT while flare is true; 0 = pitch on height rate only)",
+            |m| m.p.tecs.fl_spdweight,
+            |m, v| m.p.tecs.fl_spdweight = v,
+        )
+        .unit("1")
+        .start(0.0)
+        .range(0.0, 2.0);
         tecs_par!(
             "FW_T_SEB_R_FF",
             "TECS energy balance rate feed-forward gain",
@@ -1318,10 +1578,14 @@ impl Model for Aircraft {
             ..Default::default()
         };
         let dt = p.dt_internal;
+        let hc0 = HeightCmd {
+            h_des: p.h0,
+            ..Default::default()
+        };
         // Evaluate with the trim's own speed and course as commands (V_dot_sp = 0, e_chi = 0).
-        self.evaluate_law(dt, p.v_k0, p.chi0, p.h0);
+        self.evaluate_law(dt, p.v_k0, p.chi0, hc0);
         let (vk0, chi_0) = (self.law.meas.v_k, self.law.chi);
-        self.evaluate_law(dt, vk0, chi_0, p.h0);
+        self.evaluate_law(dt, vk0, chi_0, hc0);
         // Thrust: the integrator takes the difference between the full and the level-table trim.
         self.tecs.i_thr = ft.thrust - self.law.tecs.t_cmd;
         // Pitch: the setpoint that gives the trim elevator through the pitch loop.
@@ -1329,7 +1593,7 @@ impl Model for Aircraft {
             ft.theta + (ft.act.surfaces.de - self.law.meas.trim_turn.de) / tp.kp_theta;
         self.tecs.i_pitch = theta_needed - self.law.tecs.theta_sp_unc;
         self.tecs.theta_sp_prev = theta_needed;
-        self.evaluate_law(dt, vk0, chi_0, p.h0);
+        self.evaluate_law(dt, vk0, chi_0, hc0);
         let (de_err, t_err, da_err) = (
             (self.law.act.surfaces.de - ft.act.surfaces.de).abs(),
             (self.law.tecs.t_cmd - ft.thrust).abs(),
@@ -1366,6 +1630,9 @@ impl Model for Aircraft {
         if !self.initialized {
             return Err(ModelError::new("step before initialization"));
         }
+        if self.u.captured || self.carried.is_some() {
+            return Ok(self.step_carried(t, dt));
+        }
         if self.law_stale || dt != self.law_dt {
             self.refresh_law(dt);
         }
@@ -1384,7 +1651,14 @@ impl Model for Aircraft {
             [0.0; 3]
         };
         let (af, prop) = (&self.af, &self.prop);
-        let held = Held::new(&self.aero, prop, &law.act);
+        // Ground effect at the step start, held over the step like the turbulence sample.
+        self.ge = if self.p.ground_effect {
+            let h_s = ground_effect::surface_height(self.u.h_platform_g, self.u.d_edge_g, af.b);
+            ground_effect::factors(-self.x[ix::PD] - h_s, af.b, af.b * af.b / af.s)
+        } else {
+            ground_effect::GroundEffect::FREE_AIR
+        };
+        let held = Held::with_ground_effect(&self.aero, prop, &law.act, &self.ge);
         let flow_ref = &mut self.flow_ref;
         // Wind (steady + gust) at the stage times t, t + dt/2 (twice), t + dt; None in still air.
         let (ws, gust) = (self.wind_steady, &self.p.gust);
@@ -1417,6 +1691,7 @@ impl Model for Aircraft {
         let m = &law.meas;
         let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
         let ste_dot_raw = m.g * m.h_dot + m.v_k * v_dot_raw;
+        self.tecs.h_ddot = -a[2];
         tecs::update(
             &self.p.tecs,
             &mut self.tecs,

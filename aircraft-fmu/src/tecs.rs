@@ -14,9 +14,12 @@
 //!    `V_sp <- r V_lo + (1 - r) V_sp`.
 //! 2. `V_dot_sp = clamp((V_sp - V_k)/FW_T_TAS_TC, 0.5 STE_min/V_k, 0.5 STE_max/V_k)` (PX4's split of the
 //!    energy-rate capability), `STE_max = g FW_T_CLMB_MAX`, `STE_min = -g FW_T_SINK_MIN`.
-//! 3. Altitude reference `h_ref_dot = clamp((h_des - h_ref)/FW_T_ALT_TC, -FW_T_SINK_R_SP, FW_T_CLMB_R_SP)`
-//!    (a smooth stand-in for PX4's jerk-limited trajectory), then
-//!    `h_dot_sp = clamp((h_ref - h)/FW_T_ALT_TC + FW_T_HRATE_FF h_ref_dot, -FW_T_SINK_MAX, FW_T_CLMB_MAX)`.
+//! 3. Altitude reference `h_ref_dot = clamp(h_dot_des + (h_des - h_ref)/FW_T_ALT_TC, -FW_T_SINK_R_SP,
+//!    FW_T_CLMB_R_SP)` (a smooth stand-in for PX4's jerk-limited trajectory, with the commanded
+//!    trajectory's own rate `h_dot_des` fed forward, as PX4's height-rate setpoint), then
+//!    `h_dot_sp = clamp((h_ref - h)/FW_T_ALT_TC + FW_T_HRATE_FF h_ref_dot + (1 - FW_T_HRATE_FF) h_dot_des,
+//!    -FW_T_SINK_MAX, FW_T_CLMB_MAX)`: the commanded rate enters with gain 1, so a height ramp is
+//!    followed without a steady lag (with `h_dot_des = 0` this is PX4's law unchanged).
 //! 4. `SPE_dot_sp = g h_dot_sp`, `SKE_dot_sp = V_k V_dot_sp`, `STE_dot_sp = clamp(SPE + SKE, STE_min, STE_max)`;
 //!    estimates `SPE_dot = g h_dot`, `SKE_dot = V_k V_dot_f` (`V_dot_f` low-pass `FW_T_SPD_R_TC`, standing in
 //!    for PX4's airspeed filter), `STE_dot_est` low-pass `FW_T_STE_R_TC` of `SPE_dot + SKE_dot`.
@@ -33,7 +36,10 @@
 //! 6. **Effort slope**: before any limit acts,
 //!    `dT_cmd/dV_k_des = (1 - r)^2 (m/V_k)(1 + FW_T_THR_DAMP) V_k / FW_T_TAS_TC`; zero when the speed
 //!    envelope, the `V_dot_sp` or `STE_dot_sp` clamp or the thrust limits are active.
-//! 7. **Pitch**: weights `w_ske = clamp(SPDWEIGHT, 0, 1)`, `w_spe = clamp(2 - SPDWEIGHT, 0, 1)` with
+//! 7. **Pitch** (in flare, `flare = true`, the speed weight is FL_SPDWEIGHT (default 0: the pitch loop
+//!    tracks the height rate only, the thrust keeps holding the total energy) and the damping gain
+//!    FL_PTCH_DAMP replaces FW_T_PTCH_DAMP: the climb-rate loop of PX4's flare, fast enough to reject
+//!    low-altitude gusts; the thrust law and hence the effort model do not change at the switch): weights `w_ske = clamp(SPDWEIGHT, 0, 1)`, `w_spe = clamp(2 - SPDWEIGHT, 0, 1)` with
 //!    `SPDWEIGHT <- 2r + (1 - r) SPDWEIGHT` in under-speed; `SEB = w_spe SPE - w_ske SKE` (setpoint and
 //!    estimate).
 //!    `theta_sp = alpha_trim cos(phi) + gamma_ff + FW_T_PTCH_DAMP (SEB_sp - SEB_est)/(g V_k) + I_pitch`.
@@ -82,6 +88,14 @@ pub struct TecsParams {
     pub ptch_damp: f64,
     /// FW_T_SPDWEIGHT, 1.
     pub spdweight: f64,
+    /// Flare: pitch damping gain on the height-rate error (replaces FW_T_PTCH_DAMP), 1.
+    pub fl_ptch_damp: f64,
+    /// Flare: speed weight (replaces FW_T_SPDWEIGHT), 1.
+    pub fl_spdweight: f64,
+    /// Flare: pitch setpoint per unit of vertical acceleration error (g), rad.
+    pub fl_acc_k: f64,
+    /// Flare: pitch-setpoint rate limit as a vertical acceleration (replaces FW_T_VERT_ACC), m/s^2.
+    pub fl_vert_acc: f64,
     /// FW_T_SEB_R_FF, 1.
     pub seb_r_ff: f64,
     /// FW_T_VERT_ACC, m/s^2.
@@ -133,6 +147,20 @@ pub struct TecsState {
     pub i_pitch: f64,
     /// Last (rate-limited) pitch setpoint, rad.
     pub theta_sp_prev: f64,
+    /// Vertical (upward) inertial acceleration measured at the last step start, m/s^2.
+    pub h_ddot: f64,
+}
+
+/// The height command: target height, the rate of the commanded trajectory (fed forward) and the flare
+/// switch, as the landing logic sends them.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct HeightCmd {
+    /// Desired height, m.
+    pub h_des: f64,
+    /// Rate of the commanded height trajectory, m/s.
+    pub h_dot_des: f64,
+    /// Flare mode: the pitch loop's flare gains.
+    pub flare: bool,
 }
 
 /// Measurements (ideal, from the state) and model data at the present instant.
@@ -187,8 +215,13 @@ pub struct TecsOut {
     /// machine moves `h_des` in the same step as the speed command, and the passivity controller must
     /// know the effort of both changes.
     pub dt_cmd_dh: f64,
+    /// Exact slope of `t_cmd` with respect to `h_dot_des` (0 when a limit acts), N.s/m.
+    pub dt_cmd_dhdot: f64,
     /// A height-rate limit acts (h_ref_dot or h_dot_sp clamped): the thrust does not move with h_des.
     pub h_active: bool,
+    /// Slopes of `h_dot_sp` with respect to `h_des` (1/s) and `h_dot_des` (1), 0 where a limit acts.
+    pub dhsp_dh: f64,
+    pub dhsp_dhdot: f64,
     pub theta_sp_unc: f64,
     pub theta_sp: f64,
     pub delta_e: f64,
@@ -205,11 +238,12 @@ pub fn evaluate(
     p: &TecsParams,
     s: &TecsState,
     v_k_des: f64,
-    h_des: f64,
+    hc: &HeightCmd,
     m: &TecsMeas,
     thrust_hold: Option<f64>,
     dt: f64,
 ) -> TecsOut {
+    let (h_des, h_dot_des) = (hc.h_des, hc.h_dot_des);
     let g = m.g;
     let vk = v_floor(m.v_k);
     let inv_vk = 1.0 / vk;
@@ -233,11 +267,24 @@ pub fn evaluate(
     let vdot_active = v_dot_sp != v_dot_unc;
 
     // 3. Height-rate setpoint.
-    let h_ref_dot_unc = (h_des - s.h_ref) * p.inv_alt_tc;
+    let inv_alt_tc = p.inv_alt_tc;
+    let h_ref_dot_unc = h_dot_des + (h_des - s.h_ref) * inv_alt_tc;
     let h_ref_dot = h_ref_dot_unc.clamp(-p.sink_r_sp, p.clmb_r_sp);
-    let h_dot_unc = (s.h_ref - m.h) * p.inv_alt_tc + p.hrate_ff * h_ref_dot;
+    let h_dot_unc =
+        (s.h_ref - m.h) * inv_alt_tc + p.hrate_ff * h_ref_dot + (1.0 - p.hrate_ff) * h_dot_des;
     let h_dot_sp = h_dot_unc.clamp(-p.sink_max, p.clmb_max);
-    let h_active = h_ref_dot != h_ref_dot_unc || h_dot_sp != h_dot_unc;
+    let (ref_free, sp_free) = (h_ref_dot == h_ref_dot_unc, h_dot_sp == h_dot_unc);
+    let h_active = !(ref_free && sp_free);
+    let dhsp_dh = if h_active {
+        0.0
+    } else {
+        p.hrate_ff * inv_alt_tc
+    };
+    let dhsp_dhdot = match (ref_free, sp_free) {
+        (_, false) => 0.0,
+        (true, true) => 1.0,
+        (false, true) => 1.0 - p.hrate_ff,
+    };
 
     // 4. Specific energy rates.
     let spe_dot_sp = g * h_dot_sp;
@@ -254,8 +301,8 @@ pub fn evaluate(
     let t_ff = m.trim.thrust + m.trim.d_ind * tan2;
     let k_e = m.mass * inv_vk; // N per (m^2/s^3)
     let inv_k_e = vk * m.inv_mass;
-    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh) = match thrust_hold {
-        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0, 0.0),
+    let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh, dt_cmd_dhdot) = match thrust_hold {
+        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0, 0.0, 0.0),
         None => {
             let t_unc =
                 t_ff + k_e * (ste_dot_sp + p.thr_damp * (ste_dot_sp - ste_dot_est)) + s.i_thr;
@@ -269,19 +316,31 @@ pub fn evaluate(
             } else {
                 (1.0 - r) * (1.0 - r) * k_e * (1.0 + p.thr_damp) * m.v_k * p.inv_tas_tc
             };
-            //    d t_cmd / d h_des through h_ref_dot (1/ALT_TC), h_dot_sp (HRATE_FF), SPE (g), the
-            //    thrust law and the blend.
-            let slope_h = if h_active || ste_active || sat {
+            //    d t_cmd / d h_des and d h_dot_des through h_dot_sp (dhsp_dh, dhsp_dhdot), SPE (g),
+            //    the thrust law and the blend.
+            let per_hsp = if ste_active || sat {
                 0.0
             } else {
-                (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
+                (1.0 - r) * k_e * (1.0 + p.thr_damp) * g
             };
-            (t_unc, t_blend, t_cmd, slope, slope_h)
+            (
+                t_unc,
+                t_blend,
+                t_cmd,
+                slope,
+                per_hsp * dhsp_dh,
+                per_hsp * dhsp_dhdot,
+            )
         }
     };
 
     // 7. Pitch.
-    let spdw = 2.0 * r + (1.0 - r) * p.spdweight;
+    let (spdweight, ptch_damp) = if hc.flare {
+        (p.fl_spdweight, p.fl_ptch_damp)
+    } else {
+        (p.spdweight, p.ptch_damp)
+    };
+    let spdw = 2.0 * r + (1.0 - r) * spdweight;
     let w_ske = spdw.clamp(0.0, 1.0);
     let w_spe = (2.0 - spdw).clamp(0.0, 1.0);
     let seb_dot_sp = w_spe * spe_dot_sp - w_ske * ske_dot_sp;
@@ -296,12 +355,23 @@ pub fn evaluate(
     };
     let wsum = (w_spe + w_ske).max(1e-6);
     let gamma_ff = p.seb_r_ff * (seb_dot_sp + w_ske * ste_ach) * inv_gvk / wsum;
+    // Flare: the measured vertical acceleration against the one the height-rate error asks for
+    // (FL_PTCH_DAMP (h_dot_sp - h_dot) per FL_ALT_TC... as an acceleration: the error over the height
+    // time constant) damps the heave that gusts cause before it shows in the climb rate.
+    let acc_term = if hc.flare {
+        let a_cmd = (h_dot_sp - m.h_dot) * inv_alt_tc;
+        p.fl_acc_k * (a_cmd - s.h_ddot) * m.inv_g
+    } else {
+        0.0
+    };
     let theta_sp_unc = m.trim_turn.alpha * m.cos_phi
         + gamma_ff
-        + p.ptch_damp * (seb_dot_sp - seb_dot_est) * inv_gvk
+        + ptch_damp * (seb_dot_sp - seb_dot_est) * inv_gvk
+        + acc_term
         + s.i_pitch;
     let theta_lim = theta_sp_unc.clamp(p.p_lim_min, p.p_lim_max);
-    let rate = dt * p.vert_acc * inv_vk;
+    let vert_acc = if hc.flare { p.fl_vert_acc } else { p.vert_acc };
+    let rate = dt * vert_acc * inv_vk;
     let theta_sp = theta_lim.clamp(s.theta_sp_prev - rate, s.theta_sp_prev + rate);
 
     // 8. Elevator.
@@ -326,7 +396,10 @@ pub fn evaluate(
         t_cmd,
         dt_cmd_dv,
         dt_cmd_dh,
+        dt_cmd_dhdot,
         h_active,
+        dhsp_dh,
+        dhsp_dhdot,
         theta_sp_unc,
         theta_sp,
         delta_e,
@@ -398,6 +471,10 @@ pub struct EffortLine {
     pub dt_line_dh: f64,
     pub dt_lo_dh: f64,
     pub dt_hi_dh: f64,
+    /// Slopes in `h_dot_des`, N.s/m (same rule).
+    pub dt_line_dhdot: f64,
+    pub dt_lo_dhdot: f64,
+    pub dt_hi_dhdot: f64,
 }
 
 /// [`EffortLine`] of the law `o` = [`evaluate`]`(p, s, v_k_des, _, m, thrust_hold, _)`.
@@ -424,11 +501,8 @@ pub fn effort_line(
     let r = o.underspeed;
     let dv_w = m.v_k - m.v_a;
     let (v_lo, v_hi) = (p.airspd_min + dv_w, p.airspd_max + dv_w);
-    let dt_line_dh = if o.h_active {
-        0.0
-    } else {
-        (1.0 - r) * k_e * (1.0 + p.thr_damp) * g * p.hrate_ff * p.inv_alt_tc
-    };
+    let per_hsp = (1.0 - r) * k_e * (1.0 + p.thr_damp) * g;
+    let (dt_line_dh, dt_line_dhdot) = (per_hsp * o.dhsp_dh, per_hsp * o.dhsp_dhdot);
     // Steps 1-5 of the law at one end of the envelope (anything beyond it gives the same): the thrust
     // and its slope in h_des.
     let thrust_at = |v_env: f64| {
@@ -441,7 +515,11 @@ pub fn effort_line(
         let t_b = r * m.t_max + (1.0 - r) * t_u;
         let t_c = t_b.clamp(m.t_min, m.t_max);
         let fixed = ste != ste_u || t_c != t_b;
-        (t_c, if fixed { 0.0 } else { dt_line_dh })
+        if fixed {
+            (t_c, 0.0, 0.0)
+        } else {
+            (t_c, dt_line_dh, dt_line_dhdot)
+        }
     };
     let ste_line = o.spe_dot_sp + m.v_k * ((r * v_lo + (1.0 - r) * v_k_des - m.v_k) * p.inv_tas_tc);
     let (lo, hi) = (thrust_at(v_lo), thrust_at(v_hi));
@@ -455,12 +533,22 @@ pub fn effort_line(
         dt_line_dh,
         dt_lo_dh: lo.1,
         dt_hi_dh: hi.1,
+        dt_line_dhdot,
+        dt_lo_dhdot: lo.2,
+        dt_hi_dhdot: hi.2,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn hc(h_des: f64) -> HeightCmd {
+        HeightCmd {
+            h_des,
+            ..Default::default()
+        }
+    }
 
     fn params() -> TecsParams {
         let mut p = TecsParams {
@@ -539,8 +627,8 @@ mod tests {
             let m = meas(va);
             // A command inside the envelope (the envelope clamp would zero the slope).
             let v_des = va.max(17.0) + 1.5;
-            let a = evaluate(&p, &s, v_des, 15.0, &m, None, 1e-3);
-            let b = evaluate(&p, &s, v_des + 0.1, 15.0, &m, None, 1e-3);
+            let a = evaluate(&p, &s, v_des, &hc(15.0), &m, None, 1e-3);
+            let b = evaluate(&p, &s, v_des + 0.1, &hc(15.0), &m, None, 1e-3);
             let r = ((17.0 - va) / 3.0).max(0.0);
             let want = (1.0 - r) * (1.0 - r) * 11.0 * 1.5 / 2.0;
             assert!((a.underspeed - r).abs() < 1e-12);
@@ -560,7 +648,7 @@ mod tests {
         let mut m = meas(13.0);
         // Little thrust margin left: full thrust gives only 1.4 N more than the level trim.
         m.t_max = 9.0;
-        let o = evaluate(&p, &s, 20.0, 15.0, &m, None, 1e-3);
+        let o = evaluate(&p, &s, 20.0, &hc(15.0), &m, None, 1e-3);
         assert_eq!(o.underspeed, 1.0);
         assert_eq!(o.t_cmd, m.t_max);
         assert_eq!(o.dt_cmd_dv, 0.0);
@@ -568,7 +656,7 @@ mod tests {
         assert!((o.v_sp - 17.0).abs() < 1e-12);
         // Speed weight 2: the balance ignores height, and with no thrust to spare the acceleration
         // must come from a descent: the pitch setpoint drops below the level value.
-        let level = evaluate(&p, &s, 20.0, 15.0, &meas(20.0), None, 1e-3);
+        let level = evaluate(&p, &s, 20.0, &hc(15.0), &meas(20.0), None, 1e-3);
         assert!(
             o.theta_sp_unc < level.theta_sp_unc - 0.1,
             "{} {}",
@@ -589,7 +677,7 @@ mod tests {
         };
         let mut m = meas(20.0);
         m.t_max = 8.0; // the thrust sits on its upper limit for a climb command
-        let o = evaluate(&p, &s, 22.0, 40.0, &m, None, 1e-3);
+        let o = evaluate(&p, &s, 22.0, &hc(40.0), &m, None, 1e-3);
         assert_eq!(o.t_cmd, 8.0);
         assert!(o.ste_dot_sp > o.ste_dot_est);
         let before = s;
@@ -601,7 +689,7 @@ mod tests {
         // Pitch setpoint beyond its upper limit with an error that would push it further.
         let mut s2 = before;
         s2.i_pitch = 1.0;
-        let o2 = evaluate(&p, &s2, 20.0, 40.0, &meas(20.0), None, 1e-3);
+        let o2 = evaluate(&p, &s2, 20.0, &hc(40.0), &meas(20.0), None, 1e-3);
         assert!(o2.theta_sp_unc > p.p_lim_max && o2.seb_dot_sp > o2.seb_dot_est);
         let keep = s2.i_pitch;
         update(

@@ -9,16 +9,27 @@
 //! | phase | h_des | leaves when |
 //! |---|---|---|
 //! | APPROACH | h_platform + h_app | ‖p_rel‖ < r_sync -> SYNC |
-//! | SYNC | h_platform + h_sync | ‖p_rel‖ < r_descent and ‖v_rel‖ < v_descent for t_descent, and h_des at the sync height -> DESCENT |
-//! | DESCENT | ramps down at descent_rate to h_platform + h_flare | ‖p_rel‖ > r_abort -> RETRY; h_rel <= h_flare + gate_h_tol: FLARE gate |
+//! | SYNC | h_platform + h_sync | ‖p_rel‖ < r_descent and ‖v_rel‖ < v_descent for t_descent, and h_des at the sync height, the aircraft within retry_h_tol of it -> DESCENT |
+//! | DESCENT (flare gains) | ramps down at descent_rate towards h_platform + h_hold | ‖p_rel‖ > r_abort -> RETRY; h_rel <= h_flare + gate_h_tol: FLARE gate |
 //! | FLARE gate (instant) | - | |x_rel| <= gate_x, |y_rel| <= gate_y, ‖v_rel‖ <= gate_v, |phi| <= gate_phi -> FINAL, else RETRY |
-//! | FINAL | ramps down at final_sink_rate to h_platform - h_final_below | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY; a bound violated while h_rel > h_commit -> RETRY |
+//! | FINAL (flare) | brakes to h_platform + h_hold (rate at most final_sink_rate) | h_des at the hold height and h_rel <= h_hold + gate_h_tol -> HOLD |
+//! | HOLD (flare) | holds h_platform + h_hold | commit: |x_rel| <= commit_x, |y_rel| <= commit_y, ‖v_rel‖ <= commit_v, sink -h_dot <= commit_sink -> TOUCHDOWN; HOLD longer than t_hold_max -> RETRY |
+//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
 //! | RETRY | climbs at climb_rate to h_platform + h_sync | h_rel >= h_sync - retry_h_tol -> SYNC |
-//! | LANDED | holds the last h_des | terminal |
+//! | LANDED | goes on sinking at td_sink_rate (the contact itself is the ground vehicle's verdict) | terminal |
 //!
-//! In APPROACH, SYNC and RETRY h_des moves towards its target at most at climb_rate (no steps into the
-//! TECS). With `landing_enabled = false` (the paper's Fig. 11: no vertical alignment) the machine stays
-//! in SYNC and h_des = h_platform + h_sync forever.
+//! In FINAL, HOLD and TOUCHDOWN a touchdown bound (|x_rel| <= touch_x, |y_rel| <= touch_y) violated
+//! while h_rel > h_commit -> RETRY; below h_commit the aircraft is committed. The touchdown commit rule
+//! (HOLD) follows PX4's fixed-wing landing: the aircraft does not sink onto the platform before the
+//! relative position, speed and sink are within bounds, and goes around if they do not get there.
+//!
+//! Besides h_des the machine sends the rate of the commanded height trajectory `h_dot_des` (the ramp's
+//! rate in the step, fed forward by TECS so that the height follows a ramp without a steady lag) and
+//! the flare switch (DESCENT, FINAL, HOLD, TOUCHDOWN, RETRY, LANDED: a go-around near the platform needs the fast loop too; the aircraft's pitch loop tracks the height rate
+//! with its flare gains). Every phase moves h_des along one trajectory with bounded rate and
+//! vertical acceleration a_v_max (no steps in h_des or its rate into the TECS); APPROACH, SYNC and
+//! RETRY up at most at climb_rate, down at most at descent_rate. With `landing_enabled = false` (the paper's Fig. 11: no
+//! vertical alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
 
 use crate::Tdpa;
 use fmi2_export::VarTable;
@@ -34,6 +45,8 @@ pub enum Phase {
     Final = 3,
     Retry = 4,
     Landed = 5,
+    Hold = 6,
+    Touchdown = 7,
 }
 
 /// Thresholds (reference section 6 proposals as defaults; all parameters).
@@ -60,6 +73,19 @@ pub struct LandingParams {
     pub h_final_below: f64,
     pub touch_x: f64,
     pub touch_y: f64,
+    /// Hold height above the platform before the touchdown commit, m.
+    pub h_hold: f64,
+    /// Longest hold before a go-around, s.
+    pub t_hold_max: f64,
+    /// Commit bounds: |x_rel|, |y_rel| (m), relative horizontal speed (m/s), sink rate (m/s).
+    pub commit_x: f64,
+    pub commit_y: f64,
+    pub commit_v: f64,
+    pub commit_sink: f64,
+    /// Ramp rate of h_des in TOUCHDOWN (the touchdown sink rate), m/s.
+    pub td_sink_rate: f64,
+    /// Largest vertical acceleration of the commanded height trajectory, m/s^2.
+    pub a_v_max: f64,
     pub h_commit: f64,
     pub h_touch: f64,
     pub climb_rate: f64,
@@ -75,22 +101,30 @@ impl Default for LandingParams {
             h_sync: 5.0,
             h_flare: 1.5,
             r_sync: 100.0,
-            r_descent: 20.0,
-            v_descent: 100.0,
-            t_descent: 0.0,
+            r_descent: 2.0,
+            v_descent: 1.0,
+            t_descent: 2.0,
             descent_rate: 1.5,
             r_abort: 30.0,
-            gate_x: 0.25,
+            gate_x: 0.5,
             gate_y: 1.0,
             gate_v: 1.0,
             gate_phi: 10f64.to_radians(),
             gate_h_tol: 0.25,
-            final_sink_rate: 0.5,
+            final_sink_rate: 1.5,
             h_final_below: 0.5,
             touch_x: 1.5,
             touch_y: 2.0,
+            h_hold: 0.5,
+            t_hold_max: 5.0,
+            commit_x: 0.5,
+            commit_y: 0.5,
+            commit_v: 0.5,
+            commit_sink: 0.4,
+            td_sink_rate: 0.2,
+            a_v_max: 1.0,
             h_commit: 0.3,
-            h_touch: 0.05,
+            h_touch: 0.0,
             climb_rate: 2.0,
             retry_h_tol: 0.5,
         }
@@ -117,6 +151,14 @@ impl LandingParams {
             ("final_sink_rate", p.final_sink_rate),
             ("touch_x", p.touch_x),
             ("touch_y", p.touch_y),
+            ("h_hold", p.h_hold),
+            ("t_hold_max", p.t_hold_max),
+            ("commit_x", p.commit_x),
+            ("commit_y", p.commit_y),
+            ("commit_v", p.commit_v),
+            ("commit_sink", p.commit_sink),
+            ("td_sink_rate", p.td_sink_rate),
+            ("a_v_max", p.a_v_max),
             ("climb_rate", p.climb_rate),
         ];
         for (n, v) in pos {
@@ -147,6 +189,12 @@ impl LandingParams {
             return Err(format!(
                 "parameters r_descent = {} m, r_abort = {} m, r_sync = {} m must satisfy r_descent < r_abort <= r_sync",
                 p.r_descent, p.r_abort, p.r_sync
+            ));
+        }
+        if !(p.h_hold < p.h_flare && p.h_commit < p.h_hold && p.h_touch < p.h_commit) {
+            return Err(format!(
+                "parameters h_touch = {} m, h_commit = {} m, h_hold = {} m, h_flare = {} m must satisfy h_touch < h_commit < h_hold < h_flare",
+                p.h_touch, p.h_commit, p.h_hold, p.h_flare
             ));
         }
         if !(p.h_commit < p.h_flare && p.h_touch < p.h_flare) {
@@ -187,6 +235,10 @@ pub struct Observation {
 pub struct LandingSm {
     pub phase: Phase,
     pub h_des: f64,
+    /// Rate of h_des in the last step (the trajectory rate TECS feeds forward), m/s.
+    pub h_dot_des: f64,
+    /// Time spent in HOLD, s.
+    pub t_hold: f64,
     /// Time the SYNC -> DESCENT condition has held, s.
     pub t_ok: f64,
     pub n_retry: u32,
@@ -195,9 +247,28 @@ pub struct LandingSm {
     pub gate_y_rel: f64,
 }
 
-fn toward(x: f64, target: f64, rate: f64, dt: f64) -> f64 {
-    let d = rate * dt;
-    x + (target - x).clamp(-d, d)
+/// Height-command trajectory with bounded rate and vertical acceleration (a stand-in for PX4's
+/// jerk-limited trajectory generator): the commanded rate moves by at most `a_max dt` per step towards
+/// the largest rate (at most `rate`) from which the target can still be reached at `a_max`,
+/// `sqrt(2 a_max |target - h|)`; the height never passes the target. Returns (h, h_dot).
+fn track(h: f64, h_dot: f64, target: f64, rate: f64, a_max: f64, dt: f64) -> (f64, f64) {
+    let dist = target - h;
+    if dist == 0.0 {
+        return (h, 0.0);
+    }
+    // The largest rate from which braking by a_max dt per step stops within |dist| (the discrete form
+    // of sqrt(2 a |dist|), so that the rate reaches zero at the target without a step).
+    let adt = a_max * dt;
+    let v_stop = adt * ((0.25 + 2.0 * dist.abs() / (adt * dt)).sqrt() - 0.5);
+    let v_des = dist.signum() * rate.min(v_stop);
+    let dv = a_max * dt;
+    let v = h_dot + (v_des - h_dot).clamp(-dv, dv);
+    let next = h + v * dt;
+    if (target - next) * dist <= 0.0 {
+        (target, 0.0)
+    } else {
+        (next, v)
+    }
 }
 
 impl LandingSm {
@@ -218,10 +289,42 @@ impl LandingSm {
         }
     }
 
+    /// Move h_des along the trajectory towards `target` at most at `rate`.
+    fn track(&mut self, p: &LandingParams, target: f64, rate: f64, dt: f64) {
+        (self.h_des, self.h_dot_des) =
+            track(self.h_des, self.h_dot_des, target, rate, p.a_v_max, dt);
+    }
+
+    /// Towards a level (APPROACH, SYNC, RETRY): up at climb_rate, down at descent_rate (a rate that stays
+    /// inside TECS's height-reference rate limits, FW_T_SINK_R_SP = 2 m/s, so that the thrust stays
+    /// affine in the height command and the PC's effort model exact).
+    fn track_level(&mut self, p: &LandingParams, target: f64, dt: f64) {
+        let rate = if target > self.h_des {
+            p.climb_rate
+        } else {
+            p.descent_rate
+        };
+        self.track(p, target, rate, dt);
+    }
+
     fn retry(&mut self) {
         self.phase = Phase::Retry;
         self.n_retry += 1;
         self.t_ok = 0.0;
+        self.t_hold = 0.0;
+    }
+
+    /// The aircraft flies with its flare gains (the phases below the flare gate).
+    pub fn flare(&self) -> bool {
+        matches!(
+            self.phase,
+            Phase::Descent
+                | Phase::Final
+                | Phase::Hold
+                | Phase::Touchdown
+                | Phase::Retry
+                | Phase::Landed
+        )
     }
 
     /// Advance by dt.
@@ -229,6 +332,7 @@ impl LandingSm {
         if !p.enabled {
             self.phase = Phase::Sync;
             self.h_des = p.h_platform + p.h_sync;
+            self.h_dot_des = 0.0;
             return;
         }
         let d = o.x_rel.hypot(o.y_rel);
@@ -237,14 +341,14 @@ impl LandingSm {
         // NaN-safe comparisons: a missing estimate never passes a "<" guard.
         match self.phase {
             Phase::Approach => {
-                self.h_des = toward(self.h_des, p.h_platform + p.h_app, p.climb_rate, dt);
+                self.track_level(p, p.h_platform + p.h_app, dt);
                 if d < p.r_sync {
                     self.phase = Phase::Sync;
                     self.t_ok = 0.0;
                 }
             }
             Phase::Sync => {
-                self.h_des = toward(self.h_des, p.h_platform + p.h_sync, p.climb_rate, dt);
+                self.track_level(p, p.h_platform + p.h_sync, dt);
                 let close = d < p.r_descent && v < p.v_descent;
                 if close {
                     self.t_ok += dt;
@@ -253,13 +357,16 @@ impl LandingSm {
                 }
                 // Descend only once h_des has reached the sync height (not while still ramping down),
                 // and only while the condition holds now (t_descent = 0 must not skip it).
-                let at_sync = (self.h_des - (p.h_platform + p.h_sync)).abs() < 1e-9;
+                let at_sync = (self.h_des - (p.h_platform + p.h_sync)).abs() < 1e-9
+                    && (h_rel - p.h_sync).abs() <= p.retry_h_tol;
                 if close && self.t_ok >= p.t_descent && at_sync {
                     self.phase = Phase::Descent;
                 }
             }
             Phase::Descent => {
-                self.h_des = toward(self.h_des, p.h_platform + p.h_flare, p.descent_rate, dt);
+                // The ramp runs on towards the hold height: the flare (FINAL) bends it from where the
+                // aircraft passes the gate, without a step in the commanded rate.
+                self.track(p, p.h_platform + p.h_hold, p.descent_rate, dt);
                 if d.is_nan() || d > p.r_abort {
                     self.retry();
                 } else if h_rel <= p.h_flare + p.gate_h_tol {
@@ -277,32 +384,68 @@ impl LandingSm {
                     }
                 }
             }
-            Phase::Final => {
-                self.h_des = toward(
-                    self.h_des,
-                    p.h_platform - p.h_final_below,
-                    p.final_sink_rate,
-                    dt,
-                );
+            Phase::Final | Phase::Hold | Phase::Touchdown => {
                 let inside = o.x_rel.abs() <= p.touch_x && o.y_rel.abs() <= p.touch_y;
-                if h_rel <= p.h_touch {
-                    if inside {
-                        self.phase = Phase::Landed;
-                    } else {
-                        self.retry();
-                    }
-                } else if !inside && h_rel > p.h_commit {
+                if !inside && h_rel > p.h_commit {
                     self.retry();
+                    return;
+                }
+                let h_hold = p.h_platform + p.h_hold;
+                match self.phase {
+                    Phase::Final => {
+                        // The flare: the trajectory goes on from the descent and brakes to the hold
+                        // height at the vertical-acceleration limit (no step in the commanded rate).
+                        self.track(p, h_hold, p.final_sink_rate, dt);
+                        if self.h_des <= h_hold && h_rel <= p.h_hold + p.gate_h_tol {
+                            self.phase = Phase::Hold;
+                            self.t_hold = 0.0;
+                        }
+                    }
+                    Phase::Hold => {
+                        self.track(p, h_hold, p.final_sink_rate, dt);
+                        let commit = o.x_rel.abs() <= p.commit_x
+                            && o.y_rel.abs() <= p.commit_y
+                            && v <= p.commit_v
+                            && -o.h_dot <= p.commit_sink;
+                        if commit {
+                            self.phase = Phase::Touchdown;
+                        } else {
+                            self.t_hold += dt;
+                            if self.t_hold > p.t_hold_max {
+                                self.retry();
+                            }
+                        }
+                    }
+                    _ => {
+                        // Still above the commit height and sinking faster than the commit bound
+                        // (a gust): back to the hold height; the time already held counts on.
+                        if h_rel > p.h_commit && -o.h_dot > p.commit_sink {
+                            self.phase = Phase::Hold;
+                            self.track(p, h_hold, p.final_sink_rate, dt);
+                            return;
+                        }
+                        self.track(p, p.h_platform - p.h_final_below, p.td_sink_rate, dt);
+                        if h_rel <= p.h_touch {
+                            if inside {
+                                self.phase = Phase::Landed;
+                            } else {
+                                self.retry();
+                            }
+                        }
+                    }
                 }
             }
             Phase::Retry => {
-                self.h_des = toward(self.h_des, p.h_platform + p.h_sync, p.climb_rate, dt);
+                self.track_level(p, p.h_platform + p.h_sync, dt);
                 if h_rel >= p.h_sync - p.retry_h_tol {
                     self.phase = Phase::Sync;
                     self.t_ok = 0.0;
                 }
             }
-            Phase::Landed => {}
+            // Keep sinking onto the surface: the touchdown itself is the ground vehicle's verdict.
+            Phase::Landed => {
+                self.track(p, p.h_platform - p.h_final_below, p.td_sink_rate, dt);
+            }
         }
     }
 }
@@ -467,7 +610,7 @@ pub fn declare_parameters(t: &mut VarTable<Tdpa>) {
         d.final_sink_rate,
         0.0,
         20.0,
-        "Ramp rate of h_des in FINAL"
+        "Largest rate of h_des in FINAL (the flare, down to the hold height)"
     );
     real!(
         "h_final_below",
@@ -476,7 +619,7 @@ pub fn declare_parameters(t: &mut VarTable<Tdpa>) {
         d.h_final_below,
         0.0,
         10.0,
-        "FINAL ramps h_des to h_platform - h_final_below (aim below the surface)"
+        "TOUCHDOWN ramps h_des to h_platform - h_final_below (aim below the surface)"
     );
     real!(
         "touch_x",
@@ -495,6 +638,78 @@ pub fn declare_parameters(t: &mut VarTable<Tdpa>) {
         0.0,
         100.0,
         "Touchdown bound on |y_rel|"
+    );
+    real!(
+        "h_hold",
+        h_hold,
+        "m",
+        d.h_hold,
+        0.0,
+        10.0,
+        "Hold height above the platform before the touchdown commit (FINAL ramps to it, HOLD holds it)"
+    );
+    real!(
+        "t_hold_max",
+        t_hold_max,
+        "s",
+        d.t_hold_max,
+        0.0,
+        600.0,
+        "Longest HOLD before a go-around"
+    );
+    real!(
+        "commit_x",
+        commit_x,
+        "m",
+        d.commit_x,
+        0.0,
+        100.0,
+        "Touchdown commit bound on |x_rel|"
+    );
+    real!(
+        "commit_y",
+        commit_y,
+        "m",
+        d.commit_y,
+        0.0,
+        100.0,
+        "Touchdown commit bound on |y_rel|"
+    );
+    real!(
+        "commit_v",
+        commit_v,
+        "m/s",
+        d.commit_v,
+        0.0,
+        100.0,
+        "Touchdown commit bound on the relative horizontal speed"
+    );
+    real!(
+        "commit_sink",
+        commit_sink,
+        "m/s",
+        d.commit_sink,
+        0.0,
+        10.0,
+        "Touchdown commit bound on the sink rate -h_dot"
+    );
+    real!(
+        "a_v_max",
+        a_v_max,
+        "m/s2",
+        d.a_v_max,
+        0.0,
+        1e9,
+        "Largest vertical acceleration of the commanded height trajectory (every phase)"
+    );
+    real!(
+        "td_sink_rate",
+        td_sink_rate,
+        "m/s",
+        d.td_sink_rate,
+        0.0,
+        10.0,
+        "Ramp rate of h_des in TOUCHDOWN (the touchdown sink rate)"
     );
     real!(
         "h_commit",
@@ -554,6 +769,8 @@ mod tests {
             r_abort: 3.0,
             gate_x: 1.0,
             climb_rate: 2.0,
+            // Instant rate changes, so that the ramps below are straight lines.
+            a_v_max: 1e9,
             ..LandingParams::default()
         }
     }
@@ -622,24 +839,97 @@ mod tests {
         // Inside r_sync = 10 m: SYNC at once.
         assert_eq!(run_until_change(&mut sm, &p, 10, |h| obs(8.0, 0.5, h)), 1);
         assert_eq!(sm.phase, Phase::Sync);
-        // h_des ramps 16.5 -> 6.5 at 2 m/s (5 s); the 2 s dwell runs meanwhile, DESCENT starts when
-        // the sync height is reached.
-        let k = run_until_change(&mut sm, &p, 2000, |h| obs(0.5, 0.2, h));
+        // h_des ramps 16.5 -> 6.5 down at descent_rate 0.75 m/s (13.33 s); the 2 s dwell runs
+        // meanwhile, DESCENT starts when the sync height is reached.
+        let k = run_until_change(&mut sm, &p, 3000, |h| obs(0.5, 0.2, h));
         assert_eq!(sm.phase, Phase::Descent);
-        assert!((499..=501).contains(&k), "{k}");
+        assert!((1332..=1336).contains(&k), "{k}");
+        assert!(sm.flare());
         // DESCENT: 6.5 -> h_rel <= 1.75 at 0.75 m/s (3.25 / 0.75 = 4.33 s), then the gate passes.
         let k = run_until_change(&mut sm, &p, 2000, |h| obs(0.5, 0.2, h));
         assert_eq!(sm.phase, Phase::Final);
         assert!((433..=435).contains(&k), "{k}");
         assert_eq!(sm.gate_x_rel, 0.5);
-        // FINAL: from 1.75 m at 0.5 m/s to h_rel <= 0.05 m (3.4 s): LANDED, terminal.
+        assert!((sm.h_dot_des + 0.75).abs() < 1e-9, "{}", sm.h_dot_des);
+        // FINAL: from 3.25 m to the hold height 2.0 m at final_sink_rate 1.5 m/s (0.83 s): HOLD.
+        let k = run_until_change(&mut sm, &p, 2000, |h| obs(0.5, 0.2, h));
+        assert_eq!(sm.phase, Phase::Hold);
+        assert!((82..=86).contains(&k), "{k}");
+        // Within the commit bounds (0.5 m, 0.2 m/s, no sink): TOUCHDOWN at once.
+        assert_eq!(run_until_change(&mut sm, &p, 10, |h| obs(0.5, 0.2, h)), 1);
+        assert_eq!(sm.phase, Phase::Touchdown);
+        // TOUCHDOWN: 0.5 m at td_sink_rate 0.2 m/s (2.5 s) down to the surface: LANDED, terminal.
         let k = run_until_change(&mut sm, &p, 2000, |h| obs(0.5, 0.2, h));
         assert_eq!(sm.phase, Phase::Landed);
-        assert!((339..=342).contains(&k), "{k}");
+        assert!((249..=252).contains(&k), "{k}");
         assert_eq!(sm.n_retry, 0);
-        let h = sm.h_des;
         sm.step(&p, &obs(50.0, 9.0, 0.0), DT);
-        assert_eq!((sm.phase, sm.h_des), (Phase::Landed, h));
+        assert_eq!(sm.phase, Phase::Landed);
+        assert!(
+            (sm.h_dot_des + 0.2).abs() < 1e-9,
+            "it keeps sinking: {}",
+            sm.h_dot_des
+        );
+    }
+
+    #[test]
+    fn the_hold_commits_only_within_its_bounds_and_goes_around_after_t_hold_max() {
+        let p = hand_params();
+        let hold = || LandingSm {
+            phase: Phase::Hold,
+            h_des: p.h_platform + p.h_hold,
+            ..Default::default()
+        };
+        let h = p.h_platform + p.h_hold;
+        // Too far along-track (0.6 > commit_x = 0.5 m), too fast, or sinking too fast: it waits ...
+        for o in [obs(0.6, 0.0, h), obs(0.2, 0.6, h), {
+            let mut o = obs(0.2, 0.0, h);
+            o.h_dot = -0.5;
+            o
+        }] {
+            let mut sm = hold();
+            sm.step(&p, &o, DT);
+            assert_eq!(sm.phase, Phase::Hold, "{o:?}");
+            // ... and goes around once it has waited longer than t_hold_max = 5 s.
+            let k = run_until_change(&mut sm, &p, 1000, |_| o);
+            assert_eq!((sm.phase, sm.n_retry), (Phase::Retry, 1));
+            assert!((499..=501).contains(&k), "{k}");
+        }
+        // A touchdown bound violated above h_commit: go-around at once.
+        let mut sm = hold();
+        sm.step(&p, &obs(1.6, 0.0, h), DT);
+        assert_eq!(sm.phase, Phase::Retry);
+        // Inside: commit.
+        let mut sm = hold();
+        sm.step(&p, &obs(0.4, 0.4, h), DT);
+        assert_eq!(sm.phase, Phase::Touchdown);
+    }
+
+    #[test]
+    fn the_trajectory_limits_rate_and_vertical_acceleration() {
+        // From rest towards a target 10 m below at most 1.5 m/s and 1 m/s^2: the rate ramps up in 1.5 s,
+        // cruises, brakes, and stops exactly at the target, never faster than allowed.
+        let (mut h, mut v) = (10.0, 0.0);
+        let mut k = 0;
+        while h > 0.0 && k < 10_000 {
+            let (h1, v1) = track(h, v, 0.0, 1.5, 1.0, DT);
+            // Every rate change is within a_max dt; the step that reaches the target ends the rate
+            // from below 2 a_max dt (the discrete braking curve), not with a jump.
+            let dv_max = if h1 == 0.0 { 2.0 * DT } else { DT };
+            assert!(
+                v1 >= -1.5 - 1e-12 && (v1 - v).abs() <= dv_max + 1e-12,
+                "{k}: {v} -> {v1}"
+            );
+            assert!(h1 >= 0.0 && h1 < h);
+            (h, v) = (h1, v1);
+            k += 1;
+            if k == 150 {
+                assert!((v + 1.5).abs() < 1e-9, "{v}");
+            }
+        }
+        assert_eq!((h, v), (0.0, 0.0));
+        // 10 m at 1.5 m/s plus the 1.5 s lost to the ramps: about 8.2 s.
+        assert!((810..=830).contains(&k), "{k}");
     }
 
     #[test]
@@ -738,23 +1028,20 @@ mod tests {
         };
         sm.step(&p, &obs(1.6, 0.0, 2.4), DT);
         assert_eq!(sm.phase, Phase::Retry);
-        // ... below it the aircraft is committed; touching down outside the bounds is a go-around
-        // attempt (the ground vehicle decides whether it crashed), inside them LANDED.
-        let mut sm = LandingSm {
-            phase: Phase::Final,
-            h_des: 1.7,
+        // ... below it the aircraft is committed; reaching the surface outside the bounds is a
+        // go-around attempt (the ground vehicle decides whether it crashed), inside them LANDED.
+        let td = |h_des: f64| LandingSm {
+            phase: Phase::Touchdown,
+            h_des,
             ..Default::default()
         };
+        let mut sm = td(1.7);
         sm.step(&p, &obs(1.6, 0.0, 1.7), DT);
-        assert_eq!(sm.phase, Phase::Final);
-        sm.step(&p, &obs(1.6, 0.0, 1.54), DT);
+        assert_eq!(sm.phase, Phase::Touchdown);
+        sm.step(&p, &obs(1.6, 0.0, 1.5), DT);
         assert_eq!(sm.phase, Phase::Retry);
-        let mut sm = LandingSm {
-            phase: Phase::Final,
-            h_des: 1.6,
-            ..Default::default()
-        };
-        sm.step(&p, &obs(1.4, 0.0, 1.54), DT);
+        let mut sm = td(1.6);
+        sm.step(&p, &obs(1.4, 0.0, 1.5), DT);
         assert_eq!(sm.phase, Phase::Landed);
     }
 
@@ -776,10 +1063,15 @@ mod tests {
     #[test]
     fn threshold_validation_names_the_parameter() {
         let p = LandingParams {
-            r_abort: 20.0,
+            r_abort: 1.0,
             ..Default::default()
         };
         assert!(p.validate().unwrap_err().contains("r_abort"));
+        let p = LandingParams {
+            h_hold: 0.2,
+            ..Default::default()
+        };
+        assert!(p.validate().unwrap_err().contains("h_hold"));
         let p = LandingParams {
             descent_rate: 0.0,
             ..Default::default()

@@ -77,6 +77,11 @@ pub struct Inputs {
     /// Slopes of the bounds with respect to the height command (aircraft: dT_cmd_lo_dh, dT_cmd_hi_dh), N/m.
     pub df_min_dh: f64,
     pub df_max_dh: f64,
+    /// Slopes of the effort line and of its bounds with respect to the height-rate command
+    /// (aircraft: dT_line_dhdot, dT_cmd_lo_dhdot, dT_cmd_hi_dhdot), N.s/m.
+    pub df_dhdot: f64,
+    pub df_min_dhdot: f64,
+    pub df_max_dhdot: f64,
     pub f_lat: f64,
     pub df_lat_dchi: f64,
     pub f_trim: f64,
@@ -125,6 +130,8 @@ pub struct State {
     pub chi_sent: f64,
     /// Height command sent at the previous step (the one the aircraft holds), m.
     pub h_sent: f64,
+    /// Height-rate command sent at the previous step, m/s.
+    pub h_dot_sent: f64,
     /// Along-track clip of the previous command (anti-windup of C_X).
     pub x_clip: i8,
     /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle).
@@ -168,6 +175,8 @@ pub struct Outputs {
     pub n_guard: i32,
     pub n_resets: i32,
     pub h_des: f64,
+    pub h_dot_des: f64,
+    pub flare: bool,
     pub phase: i32,
     pub n_retry: i32,
     pub landed: bool,
@@ -348,12 +357,15 @@ impl Tdpa {
         // The bounds move with h_des by their own slopes (exact while no limit changes in the step); two
         // different slopes can cross them over a height step, and then the effort is the one value left.
         let dh = self.y.h_des - self.s.h_sent;
-        let f_min = self.u.f_min - self.trim() + self.u.df_min_dh * dh;
-        let f_max = (self.u.f_max - self.trim() + self.u.df_max_dh * dh).max(f_min);
+        let dhd = self.y.h_dot_des - self.s.h_dot_sent;
+        let f_min = self.u.f_min - self.trim() + self.u.df_min_dh * dh + self.u.df_min_dhdot * dhd;
+        let f_max =
+            (self.u.f_max - self.trim() + self.u.df_max_dh * dh + self.u.df_max_dhdot * dhd)
+                .max(f_min);
         EffortModel {
             // The effort at the held speed command and at the height command about to be sent: the
             // state machine has already moved h_des in this step (exact for an effort affine in h_des).
-            f: self.u.f - self.trim() + self.u.df_dh * dh,
+            f: self.u.f - self.trim() + self.u.df_dh * dh + self.u.df_dhdot * dhd,
             f_min,
             f_max,
             df_dv: self.u.df_dv,
@@ -417,6 +429,8 @@ impl Tdpa {
     fn set_landing_outputs(&mut self) {
         let l = &self.s.landing;
         self.y.h_des = l.h_des;
+        self.y.h_dot_des = l.h_dot_des;
+        self.y.flare = l.flare();
         self.y.phase = l.phase as i32;
         self.y.n_retry = i32::try_from(l.n_retry).unwrap_or(i32::MAX);
         self.y.landed = l.phase == landing::Phase::Landed;
@@ -767,6 +781,30 @@ impl Model for Tdpa {
         .unit("N/m")
         .start(0.0);
         t.real_input(
+            "df_dhdot",
+            "Slope of the effort line with respect to the height-rate command h_dot_des (aircraft: dT_line_dhdot)",
+            |m| m.u.df_dhdot,
+            |m, v| m.u.df_dhdot = v,
+        )
+        .unit("N.s/m")
+        .start(0.0);
+        t.real_input(
+            "df_min_dhdot",
+            "Slope of f_min with respect to h_dot_des (aircraft: dT_cmd_lo_dhdot)",
+            |m| m.u.df_min_dhdot,
+            |m, v| m.u.df_min_dhdot = v,
+        )
+        .unit("N.s/m")
+        .start(0.0);
+        t.real_input(
+            "df_max_dhdot",
+            "Slope of f_max with respect to h_dot_des (aircraft: dT_cmd_hi_dhdot)",
+            |m| m.u.df_max_dhdot,
+            |m, v| m.u.df_max_dhdot = v,
+        )
+        .unit("N.s/m")
+        .start(0.0);
+        t.real_input(
             "df_dV",
             "Slope of the effort line with respect to V_k_des (aircraft: dT_line_dV)",
             |m| m.u.df_dv,
@@ -942,9 +980,20 @@ impl Model for Tdpa {
             |m| m.y.h_des,
         )
         .unit("m");
+        t.real_output(
+            "h_dot_des",
+            "Rate of the commanded height trajectory, fed forward by the aircraft's TECS (landing state machine, aircraft side)",
+            |m| m.y.h_dot_des,
+        )
+        .unit("m/s");
+        t.boolean_output(
+            "flare",
+            "Flare mode command to the aircraft (phases FINAL and HOLD)",
+            |m| m.y.flare,
+        );
         t.integer_output(
             "phase",
-            "Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED",
+            "Landing phase: 0 APPROACH, 1 SYNC, 2 DESCENT, 3 FINAL, 4 RETRY, 5 LANDED, 6 HOLD, 7 TOUCHDOWN",
             |m| m.y.phase,
         );
         t.integer_output("n_retry", "Number of go-arounds", |m| m.y.n_retry);
@@ -1103,6 +1152,7 @@ impl Model for Tdpa {
         };
         self.set_landing_outputs();
         self.s.h_sent = self.y.h_des;
+        self.s.h_dot_sent = self.y.h_dot_des;
         let m = self.effort_model();
         self.set_effort_outputs(&m);
         self.set_account_outputs();
@@ -1269,6 +1319,7 @@ impl Model for Tdpa {
         self.set_account_outputs();
         self.s.acc.e_in_r_prev = self.s.acc.e_in_r;
         self.s.h_sent = self.y.h_des;
+        self.s.h_dot_sent = self.y.h_dot_des;
         Ok(StepOutcome::Continue)
     }
 }

@@ -401,6 +401,12 @@ impl Model for Ugv {
             |m| m.out.rel.dy,
         )
         .unit("m");
+        t.real_output(
+            "d_edge",
+            "Signed horizontal distance of the aircraft to the platform footprint's edge, > 0 over the platform (live; the aircraft's ground effect blends platform and road over its span with it)",
+            |m| m.p.footprint_distance(&m.out.rel),
+        )
+        .unit("m");
         t.boolean_output(
             "touchdown",
             "The aircraft reached the platform surface from above inside the footprint (latched)",

@@ -133,6 +133,20 @@ impl Default for Params {
 }
 
 impl Params {
+    /// Signed horizontal distance of the aircraft (relative state `r`) to the footprint's edge, m:
+    /// positive over the platform (the distance to the nearest edge), negative outside (the distance to
+    /// the rectangle).
+    pub fn footprint_distance(&self, r: &crate::touchdown::Relative) -> f64 {
+        let (ex, ey) = (
+            r.dx.abs() - self.platform_half_length,
+            r.dy.abs() - self.platform_half_width,
+        );
+        if ex <= 0.0 && ey <= 0.0 {
+            -ex.max(ey)
+        } else {
+            -(ex.max(0.0)).hypot(ey.max(0.0))
+        }
+    }
     /// Cross-parameter checks (single-parameter ranges are enforced by the layer when a value is set;
     /// the positivity of every divisor is re-checked here so that the model never divides by zero even
     /// if it is driven without the layer). The error names the offending parameter.

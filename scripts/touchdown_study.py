@@ -1,0 +1,204 @@
+"""Touchdown study: the success rate of the cooperative landing in turbulence, with its Wilson 95 %
+interval and the distribution of touchdown sink rates.
+
+Usage:
+  .venv/bin/python scripts/touchdown_study.py [--runs 207] [--seed0 1001] [--ssv fig9.ssv]
+      [--delays 0.1,...,0.9] [--tdpa on|off] [--set INST.VAR=VALUE ...] [--jobs N]
+      [--system fmus/Landing.ssp] [--markdown docs/touchdown_study.md] [--png docs/figures/touchdown_sinks.png]
+      [--json out/touchdown.json]
+
+Run k (k = 0 .. runs-1) uses the delay delays[k % len(delays)] (one way, both links) and the turbulence
+seed seed0 + k // len(delays) (`aircraft.turb_seed`), with the parameter set `--ssv` of the packaged
+system (default `fig9.ssv`: light Dryden turbulence, MIL-F-8785C) and TDPA on. The default seeds start
+at 1001, so that no test's seed (the tests use 1-5 and a few 10-digit ones) is part of the study.
+
+A run is a success when it lands within every touchdown limit (`ugv.landed`), with at most one retry
+(`tdpa_a.n_retry`), within 150 s. Its outcome is one of: landed, landed after more than one retry,
+touchdown outside the limits (`ugv.td_outcome` 2, with the reason: sink, position or speed),
+crashed, no touchdown. The Wilson score interval (95 %, z = 1.96) bounds the success probability:
+  (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n).
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+ORDER = "tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv"
+DELAYS = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+RECORD = ["ugv.landed", "ugv.crashed", "ugv.touchdown", "ugv.t_td", "ugv.td_outcome", "ugv.dvz_td",
+          "ugv.dx_td", "ugv.dy_td", "ugv.dvxy_td", "tdpa_a.n_retry"]
+Z = 1.96
+
+
+def master():
+    exe = pathlib.Path(os.environ.get("LANDING_MASTER", ROOT / "target" / "release" / "landing-master"))
+    if not exe.exists():
+        sys.exit(f"touchdown_study.py: {exe} not found (cargo build --release -p landing-master)")
+    return exe
+
+
+def wilson(k, n, z=Z):
+    """Wilson score interval of k successes in n trials."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    den = 1.0 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return (max(0.0, mid - half), min(1.0, mid + half))
+
+
+def one(system, ssv, delay, seed, on, sets):
+    with tempfile.TemporaryDirectory() as d:
+        out = pathlib.Path(d) / "run.csv"
+        args = [str(master()), str(system), "--order", ORDER, "--stop-time", "150",
+                "--stop-when", "ugv.touchdown", "--stop-when", "ugv.crashed", "--output-file", str(out)]
+        if ssv:
+            args += ["--ssv", ssv]
+        for r in RECORD:
+            args += ["--record", r]
+        on_s = "true" if on else "false"
+        for s in [f"link_ag.delay={delay}", f"link_ga.delay={delay}", f"tdpa_a.tdpa_on={on_s}",
+                  f"tdpa_g.tdpa_on={on_s}", f"aircraft.turb_seed={seed}"] + list(sets):
+            args += ["--set", s]
+        p = subprocess.run(args, capture_output=True, text=True)
+        if p.returncode != 0:
+            return {"delay": delay, "seed": seed, "outcome": "error", "message": p.stderr.strip()[-300:],
+                    "success": False}
+        with open(out) as f:
+            last = list(csv.DictReader(f))[-1]
+    v = {k: float(last[k]) if last[k] not in ("true", "false") else float(last[k] == "true") for k in RECORD}
+    retries = int(v["tdpa_a.n_retry"])
+    landed = v["ugv.landed"] > 0.5
+    if landed:
+        outcome = "landed" if retries <= 1 else "landed after more than one retry"
+    elif v["ugv.crashed"] > 0.5:
+        outcome = "crashed"
+    elif v["ugv.touchdown"] > 0.5:
+        outcome = "touchdown outside the limits"
+    else:
+        outcome = "no touchdown"
+    return {"delay": delay, "seed": seed, "outcome": outcome, "success": landed and retries <= 1,
+            "retries": retries, "t_td": v["ugv.t_td"], "sink": v["ugv.dvz_td"],
+            "dx": v["ugv.dx_td"], "dy": v["ugv.dy_td"], "dvxy": v["ugv.dvxy_td"]}
+
+
+def study(runs, seed0=1001, ssv=None, delays=DELAYS, on=True, sets=(), jobs=None, system=None):
+    system = system or ROOT / "fmus" / "Landing.ssp"
+    landing_dir = ROOT / "fmus" / "landing"
+    if ssv is None:
+        ssv = str(landing_dir / "fig9.ssv")
+    specs = [(delays[k % len(delays)], seed0 + k // len(delays)) for k in range(runs)]
+    with cf.ThreadPoolExecutor(jobs or os.cpu_count() or 2) as ex:
+        rows = list(ex.map(lambda s: one(system, ssv, s[0], s[1], on, sets), specs))
+    k = sum(r["success"] for r in rows)
+    lo, hi = wilson(k, len(rows))
+    outcomes = {}
+    for r in rows:
+        outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
+    return {"runs": len(rows), "successes": k, "rate": k / max(1, len(rows)), "wilson95": [lo, hi],
+            "outcomes": outcomes, "seed0": seed0, "ssv": pathlib.Path(ssv).name, "tdpa_on": on,
+            "sets": list(sets), "rows": rows}
+
+
+def histogram(sinks, width=0.05, top=1.2):
+    bins = [0] * int(round(top / width))
+    for s in sinks:
+        bins[min(len(bins) - 1, max(0, int(s / width)))] += 1
+    return [(i * width, (i + 1) * width, n) for i, n in enumerate(bins)]
+
+
+def markdown(res):
+    sinks = [r["sink"] for r in res["rows"] if "sink" in r and r["outcome"] != "no touchdown"]
+    lo, hi = res["wilson95"]
+    lines = [
+        "# Touchdown study",
+        "",
+        f"Generated by `scripts/touchdown_study.py` ({res['runs']} runs: delays 0.1-0.9 s one way in turn, "
+        f"turbulence seeds from {res['seed0']}, parameter set `{res['ssv']}`, TDPA "
+        f"{'on' if res['tdpa_on'] else 'off'}{', ' + ' '.join(res['sets']) if res['sets'] else ''}).",
+        "",
+        "A success lands within every touchdown limit with at most one retry within 150 s.",
+        "",
+        f"- successes: {res['successes']} of {res['runs']} = {res['rate']:.3f}",
+        f"- Wilson 95 % interval: [{lo:.3f}, {hi:.3f}]",
+        "",
+        "| outcome | runs |",
+        "|---|---|",
+    ]
+    lines += [f"| {k} | {v} |" for k, v in sorted(res["outcomes"].items())]
+    lines += ["", "Touchdown sink rate (relative, m/s; limit 0.5, crash above 1.0):", "",
+              "| sink | runs |", "|---|---|"]
+    for a, b, n in histogram(sinks):
+        if n:
+            lines.append(f"| {a:.2f}-{b:.2f} | {n} {'#' * n} |")
+    if sinks:
+        s = sorted(sinks)
+        lines += ["", f"median {s[len(s) // 2]:.3f} m/s, 90th percentile {s[int(0.9 * (len(s) - 1))]:.3f} m/s, "
+                      f"largest {s[-1]:.3f} m/s, above 0.5 m/s: {sum(x > 0.5 for x in s)} of {len(s)}"]
+    return "\n".join(lines) + "\n"
+
+
+def png(res, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    sinks = [r["sink"] for r in res["rows"] if "sink" in r and r["outcome"] != "no touchdown"]
+    fig, ax = plt.subplots(figsize=(6, 3.2))
+    ax.hist(sinks, bins=[i * 0.05 for i in range(25)], color="tab:blue", edgecolor="white")
+    ax.axvline(0.5, color="tab:red", ls="--", label="limit 0.5 m/s")
+    ax.set_xlabel("touchdown sink rate (m/s)")
+    ax.set_ylabel("runs")
+    lo, hi = res["wilson95"]
+    ax.set_title(f"{res['runs']} runs, success {res['rate']:.3f} (Wilson 95 %: {lo:.3f}-{hi:.3f})", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("--runs", type=int, default=207)
+    ap.add_argument("--seed0", type=int, default=1001)
+    ap.add_argument("--ssv", default=None, help="parameter set file (default: the system's fig9.ssv)")
+    ap.add_argument("--delays", default=",".join(str(d) for d in DELAYS))
+    ap.add_argument("--tdpa", choices=["on", "off"], default="on")
+    ap.add_argument("--set", action="append", default=[], dest="sets", metavar="INST.VAR=VALUE")
+    ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--system", default=None)
+    ap.add_argument("--markdown", default=None)
+    ap.add_argument("--png", default=None)
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args(argv)
+    if a.runs < 1:
+        ap.error("--runs must be at least 1")
+    delays = [float(x) for x in a.delays.split(",") if x]
+    res = study(a.runs, a.seed0, a.ssv, delays, a.tdpa == "on", a.sets, a.jobs, a.system)
+    text = markdown(res)
+    print(text)
+    if a.markdown:
+        pathlib.Path(a.markdown).parent.mkdir(parents=True, exist_ok=True)
+        pathlib.Path(a.markdown).write_text(text)
+    if a.png:
+        png(res, a.png)
+    if a.json:
+        pathlib.Path(a.json).parent.mkdir(parents=True, exist_ok=True)
+        pathlib.Path(a.json).write_text(json.dumps(res, indent=1))
+    errors = [r for r in res["rows"] if r["outcome"] == "error"]
+    if errors:
+        print(f"{len(errors)} runs failed, first: {errors[0]['message']}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

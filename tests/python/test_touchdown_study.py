@@ -1,0 +1,34 @@
+"""scripts/touchdown_study.py: a short study (three runs of the light-turbulence cell) reports each run's
+outcome, the success count and a Wilson interval that contains the observed rate; the Markdown names
+the counts. About 3 s."""
+import importlib.util
+import sys
+
+from conftest import ROOT
+
+spec = importlib.util.spec_from_file_location("touchdown_study", ROOT / "scripts" / "touchdown_study.py")
+study = importlib.util.module_from_spec(spec)
+sys.modules["touchdown_study"] = study
+spec.loader.exec_module(study)
+
+
+def test_wilson_interval():
+    lo, hi = study.wilson(190, 207)
+    assert abs(lo - 0.8724) < 1e-4 and abs(hi - 0.9481) < 1e-4
+    assert study.wilson(0, 10)[0] == 0.0 and study.wilson(10, 10)[1] == 1.0
+
+
+def test_short_study(tmp_path):
+    md = tmp_path / "study.md"
+    rc = study.main(["--runs", "3", "--delays", "0.1,0.5,0.9", "--seed0", "7", "--markdown", str(md)])
+    assert rc == 0
+    text = md.read_text()
+    assert "successes:" in text and "Wilson 95 % interval" in text
+    res = study.study(3, 7, None, [0.1, 0.5, 0.9])
+    assert res["runs"] == 3 and sum(res["outcomes"].values()) == 3
+    lo, hi = res["wilson95"]
+    assert lo <= res["rate"] <= hi
+    for r in res["rows"]:
+        assert r["outcome"] in ("landed", "landed after more than one retry", "touchdown outside the limits",
+                                "crashed", "no touchdown")
+        assert r["success"] == (r["outcome"] == "landed")
