@@ -28,7 +28,7 @@
 //! the flare switch (DESCENT, FINAL, HOLD, TOUCHDOWN, RETRY, LANDED: a go-around near the platform needs the fast loop too; the aircraft's pitch loop tracks the height rate
 //! with its flare gains). Every phase moves h_des along one trajectory with bounded rate and
 //! vertical acceleration a_v_max (no steps in h_des or its rate into the TECS); APPROACH, SYNC and
-//! RETRY up at most at climb_rate, down at most at descent_rate. With `landing_enabled = false` (the paper's Fig. 11: no
+//! RETRY up at most at climb_rate, down at most at level_sink_rate. With `landing_enabled = false` (the paper's Fig. 11: no
 //! vertical alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
 
 use crate::Tdpa;
@@ -86,6 +86,8 @@ pub struct LandingParams {
     pub td_sink_rate: f64,
     /// Largest vertical acceleration of the commanded height trajectory, m/s^2.
     pub a_v_max: f64,
+    /// Rate of h_des down to a level (APPROACH, SYNC), m/s.
+    pub level_sink_rate: f64,
     pub h_commit: f64,
     pub h_touch: f64,
     pub climb_rate: f64,
@@ -123,6 +125,7 @@ impl Default for LandingParams {
             commit_sink: 0.4,
             td_sink_rate: 0.2,
             a_v_max: 1.0,
+            level_sink_rate: 1.5,
             h_commit: 0.3,
             h_touch: 0.0,
             climb_rate: 2.0,
@@ -159,6 +162,7 @@ impl LandingParams {
             ("commit_sink", p.commit_sink),
             ("td_sink_rate", p.td_sink_rate),
             ("a_v_max", p.a_v_max),
+            ("level_sink_rate", p.level_sink_rate),
             ("climb_rate", p.climb_rate),
         ];
         for (n, v) in pos {
@@ -295,14 +299,14 @@ impl LandingSm {
             track(self.h_des, self.h_dot_des, target, rate, p.a_v_max, dt);
     }
 
-    /// Towards a level (APPROACH, SYNC, RETRY): up at climb_rate, down at descent_rate (a rate that stays
+    /// Towards a level (APPROACH, SYNC, RETRY): up at climb_rate, down at level_sink_rate (a rate that stays
     /// inside TECS's height-reference rate limits, FW_T_SINK_R_SP = 2 m/s, so that the thrust stays
     /// affine in the height command and the PC's effort model exact).
     fn track_level(&mut self, p: &LandingParams, target: f64, dt: f64) {
         let rate = if target > self.h_des {
             p.climb_rate
         } else {
-            p.descent_rate
+            p.level_sink_rate
         };
         self.track(p, target, rate, dt);
     }
@@ -694,6 +698,15 @@ pub fn declare_parameters(t: &mut VarTable<Tdpa>) {
         "Touchdown commit bound on the sink rate -h_dot"
     );
     real!(
+        "level_sink_rate",
+        level_sink_rate,
+        "m/s",
+        d.level_sink_rate,
+        0.0,
+        20.0,
+        "Rate of h_des down to a level (APPROACH, SYNC): inside TECS's 2 m/s height-reference limit"
+    );
+    real!(
         "a_v_max",
         a_v_max,
         "m/s2",
@@ -839,11 +852,11 @@ mod tests {
         // Inside r_sync = 10 m: SYNC at once.
         assert_eq!(run_until_change(&mut sm, &p, 10, |h| obs(8.0, 0.5, h)), 1);
         assert_eq!(sm.phase, Phase::Sync);
-        // h_des ramps 16.5 -> 6.5 down at descent_rate 0.75 m/s (13.33 s); the 2 s dwell runs
+        // h_des ramps 16.5 -> 6.5 down at level_sink_rate 1.5 m/s (6.67 s); the 2 s dwell runs
         // meanwhile, DESCENT starts when the sync height is reached.
         let k = run_until_change(&mut sm, &p, 3000, |h| obs(0.5, 0.2, h));
         assert_eq!(sm.phase, Phase::Descent);
-        assert!((1332..=1336).contains(&k), "{k}");
+        assert!((665..=669).contains(&k), "{k}");
         assert!(sm.flare());
         // DESCENT: 6.5 -> h_rel <= 1.75 at 0.75 m/s (3.25 / 0.75 = 4.33 s), then the gate passes.
         let k = run_until_change(&mut sm, &p, 2000, |h| obs(0.5, 0.2, h));

@@ -16,6 +16,7 @@ pub mod landing;
 pub mod model_error;
 pub mod popc;
 pub mod port;
+pub mod sensor;
 
 use coop::{Envelope, Pid, PidGains};
 use epoch::{Epoch, epoch_from_lane};
@@ -24,6 +25,7 @@ use landing::{LandingParams, LandingSm};
 use model_error::{EffortError, EffortErrorParams};
 use popc::{Accounts, PcInput, PcSettings, pc_step};
 use port::{Effort, EffortModel, PortKind, power_in, power_of};
+use sensor::{SensorError, SensorParams};
 use serde::{Deserialize, Serialize};
 
 /// Parameters (fixed at initialization). Units in the variable table.
@@ -53,6 +55,8 @@ pub struct Params {
     pub landing: LandingParams,
     /// Perturbation of the effort model the PC sees (studies; zero = exact).
     pub model_err: EffortErrorParams,
+    /// Relative-navigation sensor error (off by default).
+    pub sensor: SensorParams,
 }
 
 /// Inputs. Own vehicle state and effort model, the partner's held packet, the switch.
@@ -141,6 +145,9 @@ pub struct State {
     pub f_err: f64,
     pub landing: LandingSm,
     pub model_err: EffortError,
+    pub sensor: SensorError,
+    /// The sensor errors of the present step (relative position m, relative velocity m/s).
+    pub sensor_err: [f64; 4],
 }
 
 /// Outputs.
@@ -405,7 +412,11 @@ impl Tdpa {
             return;
         }
         let v_rel = if self.s.held.valid {
-            [self.s.held.vx - self.u.vx, self.s.held.vy - self.u.vy]
+            let e = &self.s.sensor_err;
+            [
+                self.s.held.vx - self.u.vx + e[2],
+                self.s.held.vy - self.u.vy + e[3],
+            ]
         } else {
             [f64::INFINITY, f64::INFINITY]
         };
@@ -680,6 +691,76 @@ impl Model for Tdpa {
             |m, v| m.p.model_err.seed = v,
         )
         .start_int(1);
+        t.boolean_parameter(
+            "sensor_noise",
+            "Relative-navigation sensor error on the relative position and velocity the controller and the landing state machine receive (GNSS-like Gauss-Markov model; off = exact)",
+            |m| m.p.sensor.enabled,
+            |m, v| m.p.sensor.enabled = v,
+        )
+        .start_bool(false);
+        let sd = SensorParams::default();
+        for (name, desc, unit, start, get, set) in [
+            (
+                "sensor_pos_sigma",
+                "Sensor: standard deviation of the fast relative-position noise per axis",
+                "m",
+                sd.pos_sigma,
+                (|m: &Tdpa| m.p.sensor.pos_sigma) as fn(&Tdpa) -> f64,
+                (|m: &mut Tdpa, v| m.p.sensor.pos_sigma = v) as fn(&mut Tdpa, f64),
+            ),
+            (
+                "sensor_pos_tau",
+                "Sensor: correlation time of the fast relative-position noise",
+                "s",
+                sd.pos_tau,
+                |m: &Tdpa| m.p.sensor.pos_tau,
+                |m: &mut Tdpa, v| m.p.sensor.pos_tau = v,
+            ),
+            (
+                "sensor_bias_sigma",
+                "Sensor: standard deviation of the relative-position bias per axis",
+                "m",
+                sd.bias_sigma,
+                |m: &Tdpa| m.p.sensor.bias_sigma,
+                |m: &mut Tdpa, v| m.p.sensor.bias_sigma = v,
+            ),
+            (
+                "sensor_bias_tau",
+                "Sensor: correlation time of the relative-position bias",
+                "s",
+                sd.bias_tau,
+                |m: &Tdpa| m.p.sensor.bias_tau,
+                |m: &mut Tdpa, v| m.p.sensor.bias_tau = v,
+            ),
+            (
+                "sensor_vel_sigma",
+                "Sensor: standard deviation of the relative-velocity noise per axis",
+                "m/s",
+                sd.vel_sigma,
+                |m: &Tdpa| m.p.sensor.vel_sigma,
+                |m: &mut Tdpa, v| m.p.sensor.vel_sigma = v,
+            ),
+            (
+                "sensor_vel_tau",
+                "Sensor: correlation time of the relative-velocity noise",
+                "s",
+                sd.vel_tau,
+                |m: &Tdpa| m.p.sensor.vel_tau,
+                |m: &mut Tdpa, v| m.p.sensor.vel_tau = v,
+            ),
+        ] {
+            t.real_parameter(name, desc, get, set)
+                .unit(unit)
+                .start(start)
+                .range(0.0, 1000.0);
+        }
+        t.integer_parameter(
+            "sensor_seed",
+            "Sensor: seed of the error processes",
+            |m| m.p.sensor.seed,
+            |m, v| m.p.sensor.seed = v,
+        )
+        .start_int(sd.seed);
         t.boolean_parameter("inputs_at_step_end", "Inputs are values at t + h (a Gauss-Seidel master stepped the vehicle and channel first): the packet age is t + h - t_sent_r instead of t - t_sent_r", |m| m.p.inputs_at_step_end, |m, v| m.p.inputs_at_step_end = v)
             .start_bool(false);
         landing::declare_parameters(t);
@@ -1141,6 +1222,7 @@ impl Model for Tdpa {
             chi_sent: 0.0,
             landing: LandingSm::new(&self.p.landing, self.p.side == 0),
             model_err: EffortError::new(&self.p.model_err),
+            sensor: SensorError::new(&self.p.sensor),
             ..State::default()
         };
         self.y = Outputs {
@@ -1226,8 +1308,11 @@ impl Model for Tdpa {
         let (v_hat, chi_hat) = if held.valid {
             let sgn = self.side_sign();
             let age = (t_now - held.t_sent).max(0.0);
-            let x_rel = coop::extrapolated_rel(sgn, self.u.x, held.x, held.vx, age);
-            let y_rel = coop::extrapolated_rel(sgn, self.u.y, held.y, held.vy, age);
+            // What the controller receives: the true relative position plus the sensor error.
+            let e = self.s.sensor.step(&self.p.sensor, dt);
+            self.s.sensor_err = [e.pos[0], e.pos[1], e.vel[0], e.vel[1]];
+            let x_rel = coop::extrapolated_rel(sgn, self.u.x, held.x, held.vx, age) + e.pos[0];
+            let y_rel = coop::extrapolated_rel(sgn, self.u.y, held.y, held.vy, age) + e.pos[1];
             let cx = self.s.pid_x.update(
                 &self.p.pid_x,
                 sgn * x_rel,
