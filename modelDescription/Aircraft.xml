@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{360a8115-557d-8a85-a903-f16d5e4946dc}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{212df3cd-09d5-8c61-99d1-b3e9ed0d196b}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -104,435 +104,441 @@
     <ScalarVariable name="psi_g" valueReference="12" description="Ground vehicle: heading of the platform (capture)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="captured" valueReference="13" description="The aircraft has touched down on the platform (the ground vehicle&apos;s latched touchdown): from then on it is carried by the platform" causality="input" variability="discrete">
+    <ScalarVariable name="wind_car_x" valueReference="13" description="The ground vehicle&apos;s flow field at the aircraft, along the runway (added to the wind)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-50" max="50" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_car_y" valueReference="14" description="The ground vehicle&apos;s flow field at the aircraft, to the right" causality="input" variability="continuous">
+      <Real unit="m/s" min="-50" max="50" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_car_z" valueReference="15" description="The ground vehicle&apos;s flow field at the aircraft, upwards" causality="input" variability="continuous">
+      <Real unit="m/s" min="-50" max="50" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="captured" valueReference="16" description="The aircraft has touched down on the platform (the ground vehicle&apos;s latched touchdown): from then on it is carried by the platform" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="x" valueReference="14" description="Position along the runway" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="17" description="Position along the runway" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y" valueReference="15" description="Position to the right of the runway axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y" valueReference="18" description="Position to the right of the runway axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="h" valueReference="16" description="Height above the runway" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h" valueReference="19" description="Height above the runway" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vx" valueReference="17" description="Ground velocity along the runway" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="20" description="Ground velocity along the runway" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="vy" valueReference="18" description="Ground velocity towards y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vy" valueReference="21" description="Ground velocity towards y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="h_dot" valueReference="19" description="Rate of climb" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_dot" valueReference="22" description="Rate of climb" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k" valueReference="20" description="Ground speed (horizontal)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_k" valueReference="23" description="Ground speed (horizontal)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="chi" valueReference="21" description="Course, from the runway axis towards y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chi" valueReference="24" description="Course, from the runway axis towards y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="V_a" valueReference="22" description="Airspeed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_a" valueReference="25" description="Airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha" valueReference="23" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha" valueReference="26" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="beta" valueReference="24" description="Sideslip angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="27" description="Sideslip angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="25" description="Roll angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="28" description="Roll angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="theta" valueReference="26" description="Pitch angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta" valueReference="29" description="Pitch angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="psi" valueReference="27" description="Heading, from the runway axis towards y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi" valueReference="30" description="Heading, from the runway axis towards y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="p" valueReference="28" description="Roll rate (body)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p" valueReference="31" description="Roll rate (body)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="q" valueReference="29" description="Pitch rate (body)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="32" description="Pitch rate (body)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="r" valueReference="30" description="Yaw rate (body)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="33" description="Yaw rate (body)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_e" valueReference="31" description="Elevator (positive trailing edge down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_e" valueReference="34" description="Elevator (positive trailing edge down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_a" valueReference="32" description="Aileron" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_a" valueReference="35" description="Aileron" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r" valueReference="33" description="Rudder (yaw damper only; 0 by default)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_r" valueReference="36" description="Rudder (yaw damper only; 0 by default)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_t" valueReference="34" description="Throttle 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta_t" valueReference="37" description="Throttle 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="T" valueReference="35" description="Thrust at the present throttle and airspeed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T" valueReference="38" description="Thrust at the present throttle and airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd" valueReference="36" description="Thrust commanded by TECS at the present state for the held V_k_des (effort of the energy port)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_cmd" valueReference="39" description="Thrust commanded by TECS at the present state for the held V_k_des (effort of the energy port)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="T_trim" valueReference="37" description="Thrust for level trim at the present airspeed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_trim" valueReference="40" description="Thrust for level trim at the present airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_cmd_dV" valueReference="38" description="Exact slope of T_cmd with respect to V_k_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_dV" valueReference="41" description="Exact slope of T_cmd with respect to V_k_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_cmd_dh" valueReference="39" description="Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_dh" valueReference="42" description="Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_line" valueReference="40" description="Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V&apos;) = clamp(T_line + dT_line_dV (V&apos; - V_k_des), T_cmd_lo, T_cmd_hi) exactly" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_line" valueReference="43" description="Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V&apos;) = clamp(T_line + dT_line_dV (V&apos; - V_k_des), T_cmd_lo, T_cmd_hi) exactly" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_line_dV" valueReference="41" description="Slope of T_line with respect to V_k_des" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_line_dV" valueReference="44" description="Slope of T_line with respect to V_k_des" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd_lo" valueReference="42" description="Thrust command of the lowest speed command at the present state (lower bound of T_cmd over V_k_des)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_cmd_lo" valueReference="45" description="Thrust command of the lowest speed command at the present state (lower bound of T_cmd over V_k_des)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd_hi" valueReference="43" description="Thrust command of the highest speed command at the present state (upper bound of T_cmd over V_k_des)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_cmd_hi" valueReference="46" description="Thrust command of the highest speed command at the present state (upper bound of T_cmd over V_k_des)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_line_dh" valueReference="44" description="Slope of T_line with respect to h_des (0 while a height-rate limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_line_dh" valueReference="47" description="Slope of T_line with respect to h_des (0 while a height-rate limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_cmd_lo_dh" valueReference="45" description="Slope of T_cmd_lo with respect to h_des" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_lo_dh" valueReference="48" description="Slope of T_cmd_lo with respect to h_des" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_cmd_hi_dh" valueReference="46" description="Slope of T_cmd_hi with respect to h_des" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_hi_dh" valueReference="49" description="Slope of T_cmd_hi with respect to h_des" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_line_dhdot" valueReference="47" description="Slope of T_line with respect to h_dot_des (0 while a height-rate limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_line_dhdot" valueReference="50" description="Slope of T_line with respect to h_dot_des (0 while a height-rate limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_cmd_lo_dhdot" valueReference="48" description="Slope of T_cmd_lo with respect to h_dot_des" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_lo_dhdot" valueReference="51" description="Slope of T_cmd_lo with respect to h_dot_des" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="dT_cmd_hi_dhdot" valueReference="49" description="Slope of T_cmd_hi with respect to h_dot_des" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dT_cmd_hi_dhdot" valueReference="52" description="Slope of T_cmd_hi with respect to h_dot_des" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="carried" valueReference="50" description="Carried by the platform since the touchdown (the input captured became true)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="carried" valueReference="53" description="Carried by the platform since the touchdown (the input captured became true)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="ge_k_lift" valueReference="51" description="Ground-effect factor on the linear lift in the last step (1 in free air)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ge_k_lift" valueReference="54" description="Ground-effect factor on the linear lift in the last step (1 in free air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ge_k_induced" valueReference="52" description="Ground-effect factor on the induced drag in the last step (McCormick&apos;s phi; 1 in free air)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ge_k_induced" valueReference="55" description="Ground-effect factor on the induced drag in the last step (McCormick&apos;s phi; 1 in free air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd_applied" valueReference="53" description="Thrust command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_cmd_applied" valueReference="56" description="Thrust command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="F_lat_cmd" valueReference="54" description="Commanded lateral force m*a_lat (positive turns towards increasing course)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_lat_cmd" valueReference="57" description="Commanded lateral force m*a_lat (positive turns towards increasing course)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="dF_lat_dchi" valueReference="55" description="Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dF_lat_dchi" valueReference="58" description="Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/rad"/>
     </ScalarVariable>
-    <ScalarVariable name="F_lat_cmd_applied" valueReference="56" description="Lateral force command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_lat_cmd_applied" valueReference="59" description="Lateral force command used in the first internal step of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="Omega" valueReference="57" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="Omega" valueReference="60" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="STE_dot_sp" valueReference="58" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="STE_dot_sp" valueReference="61" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="STE_dot_est" valueReference="59" description="TECS specific total energy rate estimate (filtered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="STE_dot_est" valueReference="62" description="TECS specific total energy rate estimate (filtered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="SEB_dot_sp" valueReference="60" description="TECS specific energy balance rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="SEB_dot_sp" valueReference="63" description="TECS specific energy balance rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="SEB_dot_est" valueReference="61" description="TECS specific energy balance rate estimate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="SEB_dot_est" valueReference="64" description="TECS specific energy balance rate estimate" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
     </ScalarVariable>
-    <ScalarVariable name="h_dot_sp" valueReference="62" description="TECS height-rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="h_dot_sp" valueReference="65" description="TECS height-rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="V_dot_sp" valueReference="63" description="TECS ground-speed-rate setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_dot_sp" valueReference="66" description="TECS ground-speed-rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_sp" valueReference="64" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_sp" valueReference="67" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_c" valueReference="65" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_c" valueReference="68" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="underspeed" valueReference="66" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="underspeed" valueReference="69" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_spec" valueReference="67" description="Specific total energy g*h + |v|^2/2 (ground velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_spec" valueReference="70" description="Specific total energy g*h + |v|^2/2 (ground velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_thrust" valueReference="68" description="Specific work of the thrust since t0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W_thrust" valueReference="71" description="Specific work of the thrust since t0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="W_aero" valueReference="69" description="Specific work of the aerodynamic force (drag) since t0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="W_aero" valueReference="72" description="Specific work of the aerodynamic force (drag) since t0" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/kg"/>
     </ScalarVariable>
-    <ScalarVariable name="u_g" valueReference="70" description="Turbulence velocity, body x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="u_g" valueReference="73" description="Turbulence velocity, body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="v_g" valueReference="71" description="Turbulence velocity, body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="v_g" valueReference="74" description="Turbulence velocity, body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="w_g" valueReference="72" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_g" valueReference="75" description="Turbulence velocity, body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_u" valueReference="73" description="Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_u" valueReference="76" description="Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_w" valueReference="74" description="Dryden sigma_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma_w" valueReference="77" description="Dryden sigma_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="L_u" valueReference="75" description="Dryden scale L_u = L_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_u" valueReference="78" description="Dryden scale L_u = L_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="L_w" valueReference="76" description="Dryden scale L_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="L_w" valueReference="79" description="Dryden scale L_w at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_total_x" valueReference="77" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_total_x" valueReference="80" description="Steady wind plus gust along the runway (air velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_total_y" valueReference="78" description="Steady wind plus gust towards y (air velocity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_total_y" valueReference="81" description="Steady wind plus gust towards y (air velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="79" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="82" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.02" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="x0" valueReference="80" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0" valueReference="83" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y0" valueReference="81" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="y0" valueReference="84" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h0" valueReference="82" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h0" valueReference="85" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="15"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k0" valueReference="83" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_k0" valueReference="86" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="chi0" valueReference="84" description="Initial course" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chi0" valueReference="87" description="Initial course" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="h_crash" valueReference="85" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_crash" valueReference="88" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="mass" valueReference="86" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass" valueReference="89" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="11"/>
     </ScalarVariable>
-    <ScalarVariable name="Jx" valueReference="87" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jx" valueReference="90" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.8244"/>
     </ScalarVariable>
-    <ScalarVariable name="Jy" valueReference="88" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jy" valueReference="91" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.135"/>
     </ScalarVariable>
-    <ScalarVariable name="Jz" valueReference="89" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jz" valueReference="92" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="1.759"/>
     </ScalarVariable>
-    <ScalarVariable name="Jxz" valueReference="90" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jxz" valueReference="93" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.1204"/>
     </ScalarVariable>
-    <ScalarVariable name="S_wing" valueReference="91" description="Wing area" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S_wing" valueReference="94" description="Wing area" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="0.55"/>
     </ScalarVariable>
-    <ScalarVariable name="b" valueReference="92" description="Wing span" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="b" valueReference="95" description="Wing span" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.8956"/>
     </ScalarVariable>
-    <ScalarVariable name="c" valueReference="93" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c" valueReference="96" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.18994"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="94" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="97" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" start="1.2682"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="95" description="Gravity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="98" description="Gravity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="C_D_p" valueReference="96" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_D_p" valueReference="99" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.043"/>
     </ScalarVariable>
-    <ScalarVariable name="C_n_p" valueReference="97" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_n_p" valueReference="100" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-0.069"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_x" valueReference="98" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_x" valueReference="101" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_y" valueReference="99" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_y" valueReference="102" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_h" valueReference="100" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wind_h" valueReference="103" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="turbulence" valueReference="101" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turbulence" valueReference="104" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="turb_seed" valueReference="102" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turb_seed" valueReference="105" description="Seed of the turbulence random sequence" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ground_effect" valueReference="103" description="Ground effect on lift and induced drag within about one span of the surface below (McCormick 1995; platform or road, blended over the span at the platform edge)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ground_effect" valueReference="106" description="Ground effect on lift and induced drag within about one span of the surface below (McCormick 1995; platform or road, blended over the span at the platform edge)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="turb_h_ref" valueReference="104" description="Height at which the Dryden scales and intensities are evaluated; 0: the aircraft&apos;s current height (MIL-F-8785C low altitude, L_w = h)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turb_h_ref" valueReference="107" description="Height at which the Dryden scales and intensities are evaluated; 0: the aircraft&apos;s current height (MIL-F-8785C low altitude, L_w = h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t0" valueReference="105" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t0" valueReference="108" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_amp" valueReference="106" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_amp" valueReference="109" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_dir" valueReference="107" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_dir" valueReference="110" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="1.5707963267948966"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_up" valueReference="108" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_up" valueReference="111" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_hold" valueReference="109" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_hold" valueReference="112" description="Hold duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="gust_t_down" valueReference="110" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gust_t_down" valueReference="113" description="Ramp-down duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="111" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_MAX" valueReference="114" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MIN" valueReference="112" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MIN" valueReference="115" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_MAX" valueReference="113" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_MAX" valueReference="116" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_ALT_TC" valueReference="114" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_ALT_TC" valueReference="117" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_TAS_TC" valueReference="115" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_TAS_TC" valueReference="118" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_HRATE_FF" valueReference="116" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_HRATE_FF" valueReference="119" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_STE_R_TC" valueReference="117" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_STE_R_TC" valueReference="120" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="118" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPD_R_TC" valueReference="121" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_THR_DAMP" valueReference="119" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_THR_DAMP" valueReference="122" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="120" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="123" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="121" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="124" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="122" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="125" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="123" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="126" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FL_PTCH_DAMP" valueReference="124" description="Flare: pitch damping gain on the height-rate error (replaces FW_T_PTCH_DAMP while flare is true)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FL_PTCH_DAMP" valueReference="127" description="Flare: pitch damping gain on the height-rate error (replaces FW_T_PTCH_DAMP while flare is true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="20" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="FL_ACC_K" valueReference="125" description="Flare: pitch setpoint per unit (g) of vertical-acceleration error (acceleration feedback against gust-induced heave)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FL_ACC_K" valueReference="128" description="Flare: pitch setpoint per unit (g) of vertical-acceleration error (acceleration feedback against gust-induced heave)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="FL_VERT_ACC" valueReference="126" description="Flare: pitch-setpoint rate limit as a vertical acceleration (replaces FW_T_VERT_ACC while flare is true)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FL_VERT_ACC" valueReference="129" description="Flare: pitch-setpoint rate limit as a vertical acceleration (replaces FW_T_VERT_ACC while flare is true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="1000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="FL_SPDWEIGHT" valueReference="127" description="Flare: TECS speed weight (replaces FW_T_SPDWEIGHT while flare is true; 0 = pitch on height rate only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FL_SPDWEIGHT" valueReference="130" description="Flare: TECS speed weight (replaces FW_T_SPDWEIGHT while flare is true; 0 = pitch on height rate only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="128" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SEB_R_FF" valueReference="131" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_VERT_ACC" valueReference="129" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_VERT_ACC" valueReference="132" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="7"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="130" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="133" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="131" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_SINK_R_SP" valueReference="134" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MIN" valueReference="132" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MIN" valueReference="135" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="-0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_P_LIM_MAX" valueReference="133" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_P_LIM_MAX" valueReference="136" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="134" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MIN" valueReference="137" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="17"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="135" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_MAX" valueReference="138" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="26"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="136" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="139" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="137" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="FW_T_I_THR_MAX" valueReference="140" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_theta" valueReference="138" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_theta" valueReference="141" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="-3"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_theta" valueReference="139" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_theta" valueReference="142" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="-0.52"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_e_max" valueReference="140" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_e_max" valueReference="143" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_hold" valueReference="141" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_hold" valueReference="144" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_chi" valueReference="142" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_chi" valueReference="145" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_chi" valueReference="143" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_chi" valueReference="146" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_max" valueReference="144" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="phi_max" valueReference="147" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_phi" valueReference="145" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_phi" valueReference="148" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_phi" valueReference="146" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_phi" valueReference="149" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_phi" valueReference="147" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_phi" valueReference="150" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_a_max" valueReference="148" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_a_max" valueReference="151" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_bank_prot" valueReference="149" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_bank_prot" valueReference="152" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="roll_rate_max" valueReference="150" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="roll_rate_max" valueReference="153" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="k_yaw_damper" valueReference="151" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_yaw_damper" valueReference="154" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_yaw_washout" valueReference="152" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_yaw_washout" valueReference="155" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_r_max" valueReference="153" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_r_max" valueReference="156" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
@@ -595,11 +601,11 @@
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
@@ -662,6 +668,9 @@
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{48896268-c515-829e-b9a7-1efdb256af2b}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{ef96d8a2-c4e9-8839-91a7-49837662db67}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Ugv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -151,127 +151,148 @@
     <ScalarVariable name="dy" valueReference="30" description="Platform minus aircraft position across the platform, to its right (live)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="d_edge" valueReference="31" description="Signed horizontal distance of the aircraft to the platform footprint&apos;s edge, &gt; 0 over the platform (live; the aircraft&apos;s ground effect blends platform and road over its span with it)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wind_car_x" valueReference="31" description="The car&apos;s flow field at the aircraft (potential-flow displacement of car and platform), along the runway (0 with flow_field off)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_car_y" valueReference="32" description="The car&apos;s flow field at the aircraft, to the right" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wind_car_z" valueReference="33" description="The car&apos;s flow field at the aircraft, upwards" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_edge" valueReference="34" description="Signed horizontal distance of the aircraft to the platform footprint&apos;s edge, &gt; 0 over the platform (live; the aircraft&apos;s ground effect blends platform and road over its span with it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="touchdown" valueReference="32" description="The aircraft reached the platform surface from above inside the footprint (latched)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="touchdown" valueReference="35" description="The aircraft reached the platform surface from above inside the footprint (latched)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="landed" valueReference="33" description="Touchdown within |dx| &lt;= dx_td_max, |dy| &lt;= dy_td_max, dvz &lt;= dvz_td_max, dvxy &lt;= dvxy_td_max (latched)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="landed" valueReference="36" description="Touchdown within |dx| &lt;= dx_td_max, |dy| &lt;= dy_td_max, dvz &lt;= dvz_td_max, dvxy &lt;= dvxy_td_max (latched)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="crashed" valueReference="34" description="Touchdown with sink speed above dvz_crash, or a strike of the platform side or of the runway (latched)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="crashed" valueReference="37" description="Touchdown with sink speed above dvz_crash, or a strike of the platform side or of the runway (latched)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="td_outcome" valueReference="35" description="0 pending, 1 landed, 2 touchdown outside the landing limits, 3 hard impact, 4 side strike, 5 ground strike" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="td_outcome" valueReference="38" description="0 pending, 1 landed, 2 touchdown outside the landing limits, 3 hard impact, 4 side strike, 5 ground strike" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="dx_td" valueReference="36" description="dx at touchdown (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dx_td" valueReference="39" description="dx at touchdown (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dy_td" valueReference="37" description="dy at touchdown (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dy_td" valueReference="40" description="dy at touchdown (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dvz_td" valueReference="38" description="Relative sink speed at touchdown, -h_dot_a (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dvz_td" valueReference="41" description="Relative sink speed at touchdown, -h_dot_a (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dvxy_td" valueReference="39" description="Relative horizontal speed at touchdown (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dvxy_td" valueReference="42" description="Relative horizontal speed at touchdown (latched; 0 while pending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="t_td" valueReference="40" description="Time of the touchdown or crash event (-1 while pending)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="t_td" valueReference="43" description="Time of the touchdown or crash event (-1 while pending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="x0" valueReference="41" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x0" valueReference="44" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y0" valueReference="42" description="Initial lateral position" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="y0" valueReference="45" description="Initial lateral position" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k0" valueReference="43" description="Initial ground speed (steady state: drive force = road load, integrator preset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_k0" valueReference="46" description="Initial ground speed (steady state: drive force = road load, integrator preset)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="60" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="chi0" valueReference="44" description="Initial course and heading" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chi0" valueReference="47" description="Initial course and heading" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_g" valueReference="45" description="Mass of car plus platform" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_g" valueReference="48" description="Mass of car plus platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="100" max="20000" start="1650"/>
     </ScalarVariable>
-    <ScalarVariable name="CdA" valueReference="46" description="Drag area C_d A_f (car plus platform and rack)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flow_field" valueReference="49" description="Publish the car&apos;s flow field at the aircraft (wind_car_x/y/z): a 3-D Rankine body with its road image (Katz &amp; Plotkin); off = still air" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="flow_area" valueReference="50" description="Flow field: frontal area of car plus platform" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0" max="50" start="2.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="flow_length" valueReference="51" description="Flow field: source-sink distance (the body&apos;s length)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.1" max="50" start="4.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="flow_z_body" valueReference="52" description="Flow field: height of source and sink above the road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="10" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="CdA" valueReference="53" description="Drag area C_d A_f (car plus platform and rack)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="20" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="C_rr" valueReference="47" description="Rolling-resistance coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_rr" valueReference="54" description="Rolling-resistance coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.1" start="0.012"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="48" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="55" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0.5" max="1.5" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="P_max" valueReference="49" description="Maximum drive power at the wheels" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P_max" valueReference="56" description="Maximum drive power at the wheels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" min="1000" max="2000000" start="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="mu" valueReference="50" description="Tyre-road friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu" valueReference="57" description="Tyre-road friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="1.5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="k_drive" valueReference="51" description="Share of the weight on the driven axle (traction limit mu k_drive m_g g)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_drive" valueReference="58" description="Share of the weight on the driven axle (traction limit mu k_drive m_g g)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="a_brake" valueReference="52" description="Braking deceleration limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a_brake" valueReference="59" description="Braking deceleration limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="15" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_drive" valueReference="53" description="First-order lag of powertrain and brakes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_drive" valueReference="60" description="First-order lag of powertrain and brakes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="10" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_v" valueReference="54" description="Speed loop: closed-loop time constant of the response to V_k_des (K_pv = 1/tau_v + 1/tau_vi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_v" valueReference="61" description="Speed loop: closed-loop time constant of the response to V_k_des (K_pv = 1/tau_v + 1/tau_vi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.1" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_vi" valueReference="55" description="Speed loop: time constant of the integral pole (K_iv = 1/(tau_v tau_vi))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_vi" valueReference="62" description="Speed loop: time constant of the integral pole (K_iv = 1/(tau_v tau_vi))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.1" max="100000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="T_t_v" valueReference="56" description="Speed loop: back-calculation anti-windup tracking time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_t_v" valueReference="63" description="Speed loop: back-calculation anti-windup tracking time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.01" max="100000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="l_wb" valueReference="57" description="Wheelbase (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_wb" valueReference="64" description="Wheelbase (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="10" start="2.578"/>
     </ScalarVariable>
-    <ScalarVariable name="l_r" valueReference="58" description="Centre of gravity to rear axle (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_r" valueReference="65" description="Centre of gravity to rear axle (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="1.422"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_max" valueReference="59" description="Steering-angle limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_max" valueReference="66" description="Steering-angle limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0.01" max="1.5" start="1.066"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot_max" valueReference="60" description="Steering-rate limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_dot_max" valueReference="67" description="Steering-rate limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.01" max="10" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="K_chi" valueReference="61" description="Course gain: commanded course rate per course error (tau_chi = 1/K_chi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_chi" valueReference="68" description="Course gain: commanded course rate per course error (tau_chi = 1/K_chi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="20" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="a_y_max" valueReference="62" description="Lateral-acceleration limit of the course controller" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a_y_max" valueReference="69" description="Lateral-acceleration limit of the course controller" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="15" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="platform_height" valueReference="63" description="Height of the platform surface above the road (car roof plus rack and net)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="platform_height" valueReference="70" description="Height of the platform surface above the road (car roof plus rack and net)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="1.75"/>
     </ScalarVariable>
-    <ScalarVariable name="platform_half_length" valueReference="64" description="Half-length of the platform footprint, along the car" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="platform_half_length" valueReference="71" description="Half-length of the platform footprint, along the car" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="platform_half_width" valueReference="65" description="Half-width of the platform footprint, across the car" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="platform_half_width" valueReference="72" description="Half-width of the platform footprint, across the car" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="20" start="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="dx_td_max" valueReference="66" description="Landing limit on |dx| at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dx_td_max" valueReference="73" description="Landing limit on |dx| at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="20" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="dy_td_max" valueReference="67" description="Landing limit on |dy| at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dy_td_max" valueReference="74" description="Landing limit on |dy| at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="dvz_td_max" valueReference="68" description="Landing limit on the relative sink speed at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dvz_td_max" valueReference="75" description="Landing limit on the relative sink speed at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="20" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="dvz_crash" valueReference="69" description="Sink speed at touchdown above which the touchdown is a crash" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dvz_crash" valueReference="76" description="Sink speed at touchdown above which the touchdown is a crash" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="dvxy_td_max" valueReference="70" description="Landing limit on the relative horizontal speed at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dvxy_td_max" valueReference="77" description="Landing limit on the relative horizontal speed at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="71" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="78" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -309,6 +330,9 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10"/>
@@ -343,6 +367,9 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -130,6 +130,8 @@ pub struct Inputs {
     pub vy_g: f64,
     pub psi_g: f64,
     pub captured: bool,
+    /// The car's flow field at the aircraft (runway axes x, y, up), m/s.
+    pub wind_car: [f64; 3],
 }
 
 /// The control law evaluated at the present instant (see the crate docs).
@@ -346,10 +348,11 @@ impl Aircraft {
         let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
         let v_ned = mul(&rot, [x[ix::U], x[ix::V], x[ix::W]]);
         let gn = self.p.gust.ned(self.t);
+        let wc = self.u.wind_car;
         let wind_ned = [
-            self.wind_steady[0] + gn[0],
-            self.wind_steady[1] + gn[1],
-            self.wind_steady[2] + gn[2],
+            self.wind_steady[0] + gn[0] + wc[0],
+            self.wind_steady[1] + gn[1] + wc[1],
+            self.wind_steady[2] + gn[2] - wc[2],
         ];
         let turb = self.dryden.gust;
         let vr = if wind_ned == [0.0; 3] {
@@ -687,6 +690,27 @@ impl Model for Aircraft {
             0.0,
             "Ground vehicle: heading of the platform (capture)"
         );
+        for (i, (name, desc)) in [
+            ("wind_car_x", "The ground vehicle's flow field at the aircraft, along the runway (added to the wind)"),
+            ("wind_car_y", "The ground vehicle's flow field at the aircraft, to the right"),
+            ("wind_car_z", "The ground vehicle's flow field at the aircraft, upwards"),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            t.real_input(
+                name,
+                desc,
+                move |m| m.u.wind_car[i],
+                move |m, v| {
+                    m.u.wind_car[i] = v;
+                    m.mark_inputs();
+                },
+            )
+            .unit("m/s")
+            .start(0.0)
+            .range(-50.0, 50.0);
+        }
         t.boolean_input(
             "captured",
             "The aircraft has touched down on the platform (the ground vehicle's latched touchdown): from then on it is carried by the platform",
@@ -1661,7 +1685,14 @@ impl Model for Aircraft {
         let held = Held::with_ground_effect(&self.aero, prop, &law.act, &self.ge);
         let flow_ref = &mut self.flow_ref;
         // Wind (steady + gust) at the stage times t, t + dt/2 (twice), t + dt; None in still air.
-        let (ws, gust) = (self.wind_steady, &self.p.gust);
+        // Steady wind plus the car's flow field (held over the step, like its input).
+        let wc = self.u.wind_car;
+        let ws = [
+            self.wind_steady[0] + wc[0],
+            self.wind_steady[1] + wc[1],
+            self.wind_steady[2] - wc[2],
+        ];
+        let gust = &self.p.gust;
         let wind_at = |ts: f64| {
             let gn = gust.ned(ts);
             let w = [ws[0] + gn[0], ws[1] + gn[1], ws[2] + gn[2]];

@@ -16,6 +16,7 @@
 //! towards +y. See `README.md` for the variables table and the design notes.
 
 pub mod course_control;
+pub mod flow_field;
 pub mod lateral;
 pub mod longitudinal;
 pub mod params;
@@ -133,6 +134,19 @@ impl Ugv {
             self.t_sample = self.t_now;
         }
         self.inputs_new = true;
+    }
+
+    /// The car's flow field at the aircraft now, runway axes (x, y, up), m/s; zero when off.
+    fn car_wind(&self) -> [f64; 3] {
+        if !self.p.flow.enabled {
+            return [0.0; 3];
+        }
+        let (pl, ac) = (self.platform(), self.aircraft_at(self.t_now));
+        let (s, c) = pl.psi.sin_cos();
+        let (ex, ey) = (ac.x - pl.x, ac.y - pl.y);
+        let r = [c * ex + s * ey, -s * ex + c * ey, ac.h];
+        let v = flow_field::induced_velocity(&self.p.flow, r, self.lon.v);
+        [c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]]
     }
 
     fn relative_at(&self, t: f64) -> Relative {
@@ -402,6 +416,24 @@ impl Model for Ugv {
         )
         .unit("m");
         t.real_output(
+            "wind_car_x",
+            "The car's flow field at the aircraft (potential-flow displacement of car and platform), along the runway (0 with flow_field off)",
+            |m| m.car_wind()[0],
+        )
+        .unit("m/s");
+        t.real_output(
+            "wind_car_y",
+            "The car's flow field at the aircraft, to the right",
+            |m| m.car_wind()[1],
+        )
+        .unit("m/s");
+        t.real_output(
+            "wind_car_z",
+            "The car's flow field at the aircraft, upwards",
+            |m| m.car_wind()[2],
+        )
+        .unit("m/s");
+        t.real_output(
             "d_edge",
             "Signed horizontal distance of the aircraft to the platform footprint's edge, > 0 over the platform (live; the aircraft's ground effect blends platform and road over its span with it)",
             |m| m.p.footprint_distance(&m.out.rel),
@@ -510,6 +542,50 @@ impl Model for Ugv {
             100.0,
             20000.0
         );
+        t.boolean_parameter(
+            "flow_field",
+            "Publish the car's flow field at the aircraft (wind_car_x/y/z): a 3-D Rankine body with its road image (Katz & Plotkin); off = still air",
+            |m| m.p.flow.enabled,
+            |m, v| m.p.flow.enabled = v,
+        )
+        .start_bool(d.flow.enabled);
+        for (name, desc, unit, start, lo, hi, get, set) in [
+            (
+                "flow_area",
+                "Flow field: frontal area of car plus platform",
+                "m2",
+                d.flow.area,
+                0.0,
+                50.0,
+                (|m: &Ugv| m.p.flow.area) as fn(&Ugv) -> f64,
+                (|m: &mut Ugv, v| m.p.flow.area = v) as fn(&mut Ugv, f64),
+            ),
+            (
+                "flow_length",
+                "Flow field: source-sink distance (the body's length)",
+                "m",
+                d.flow.length,
+                0.1,
+                50.0,
+                |m: &Ugv| m.p.flow.length,
+                |m: &mut Ugv, v| m.p.flow.length = v,
+            ),
+            (
+                "flow_z_body",
+                "Flow field: height of source and sink above the road",
+                "m",
+                d.flow.z_body,
+                0.0,
+                10.0,
+                |m: &Ugv| m.p.flow.z_body,
+                |m: &mut Ugv, v| m.p.flow.z_body = v,
+            ),
+        ] {
+            t.real_parameter(name, desc, get, set)
+                .unit(unit)
+                .start(start)
+                .range(lo, hi);
+        }
         param!(
             t,
             "CdA",

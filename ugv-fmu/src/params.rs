@@ -88,6 +88,8 @@ pub struct Params {
     /// Landing criterion: relative horizontal speed dvxy_td <= dvxy_td_max, m/s.
     pub dvxy_td_max: f64,
 
+    /// The air the car and platform displace, at the aircraft ([`crate::flow_field`]).
+    pub flow: crate::flow_field::FlowParams,
     // ---- numerics
     /// Largest internal integration step, s.
     pub dt_internal: f64,
@@ -127,6 +129,14 @@ impl Default for Params {
             dvz_td_max: 0.5,
             dvz_crash: 1.0,
             dvxy_td_max: 1.0,
+            // Off by default; BMW 3 series (E90) frontal area 2.2 m^2 plus rack and platform edge,
+            // length 4.5 m, mid-height of car and platform.
+            flow: crate::flow_field::FlowParams {
+                enabled: false,
+                area: 2.6,
+                length: 4.5,
+                z_body: 0.9,
+            },
             dt_internal: 1e-3,
         }
     }
