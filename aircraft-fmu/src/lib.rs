@@ -647,28 +647,33 @@ impl Model for Aircraft {
             -1000.0,
             "Ground vehicle: signed horizontal distance of the aircraft to the platform footprint's edge, > 0 over the platform (ground effect; the default means far from it)"
         );
-        t.real_input(
-            "x_g",
-            "Ground vehicle: platform centre along the runway (capture)",
-            |m| m.u.x_g,
-            |m, v| {
-                m.u.x_g = v;
-                m.t_g_in = m.t;
-            },
-        )
-        .unit("m")
-        .start(0.0);
-        t.real_input(
-            "y_g",
-            "Ground vehicle: platform centre to the right (capture)",
-            |m| m.u.y_g,
-            |m, v| {
-                m.u.y_g = v;
-                m.t_g_in = m.t;
-            },
-        )
-        .unit("m")
-        .start(0.0);
+        // The car's position: each write also stamps the time, from which the carried aircraft
+        // extrapolates the car with its velocity inside a communication step.
+        type Get = fn(&Aircraft) -> f64;
+        type Set = fn(&mut Aircraft, f64);
+        let pos: [(&'static str, &'static str, Get, Set); 2] = [
+            (
+                "x_g",
+                "Ground vehicle: platform centre along the runway (capture)",
+                |m| m.u.x_g,
+                |m, v| {
+                    m.u.x_g = v;
+                    m.t_g_in = m.t;
+                },
+            ),
+            (
+                "y_g",
+                "Ground vehicle: platform centre to the right (capture)",
+                |m| m.u.y_g,
+                |m, v| {
+                    m.u.y_g = v;
+                    m.t_g_in = m.t;
+                },
+            ),
+        ];
+        for (name, desc, get, set) in pos {
+            t.real_input(name, desc, get, set).unit("m").start(0.0);
+        }
         ground_input!(
             "vx_g",
             vx_g,
