@@ -626,35 +626,33 @@ impl Model for Aircraft {
             },
         )
         .start_bool(false);
-        macro_rules! ground_input {
-            ($name:literal, $field:ident, $unit:literal, $start:expr, $desc:literal) => {
-                t.real_input($name, $desc, |m| m.u.$field, |m, v| m.u.$field = v)
-                    .unit($unit)
-                    .start($start);
-            };
-        }
-        ground_input!(
-            "h_platform_g",
-            h_platform_g,
-            "m",
-            0.0,
-            "Ground vehicle: platform surface height above the runway (ground effect, capture)"
-        );
-        ground_input!(
-            "d_edge_g",
-            d_edge_g,
-            "m",
-            -1000.0,
-            "Ground vehicle: signed horizontal distance of the aircraft to the platform footprint's edge, > 0 over the platform (ground effect; the default means far from it)"
-        );
-        // The car's position: each write also stamps the time, from which the carried aircraft
-        // extrapolates the car with its velocity inside a communication step.
+        // The ground vehicle's state (ground effect, capture). A write of the car's position also
+        // stamps the time, from which the carried aircraft extrapolates the car with its velocity
+        // inside a communication step.
         type Get = fn(&Aircraft) -> f64;
         type Set = fn(&mut Aircraft, f64);
-        let pos: [(&'static str, &'static str, Get, Set); 2] = [
+        let ground: [(&'static str, &'static str, &'static str, f64, Get, Set); 7] = [
+            (
+                "h_platform_g",
+                "Ground vehicle: platform surface height above the runway (ground effect, capture)",
+                "m",
+                0.0,
+                |m| m.u.h_platform_g,
+                |m, v| m.u.h_platform_g = v,
+            ),
+            (
+                "d_edge_g",
+                "Ground vehicle: signed horizontal distance of the aircraft to the platform footprint's edge, > 0 over the platform (ground effect; the default means far from it)",
+                "m",
+                -1000.0,
+                |m| m.u.d_edge_g,
+                |m, v| m.u.d_edge_g = v,
+            ),
             (
                 "x_g",
                 "Ground vehicle: platform centre along the runway (capture)",
+                "m",
+                0.0,
                 |m| m.u.x_g,
                 |m, v| {
                     m.u.x_g = v;
@@ -664,37 +662,42 @@ impl Model for Aircraft {
             (
                 "y_g",
                 "Ground vehicle: platform centre to the right (capture)",
+                "m",
+                0.0,
                 |m| m.u.y_g,
                 |m, v| {
                     m.u.y_g = v;
                     m.t_g_in = m.t;
                 },
             ),
+            (
+                "vx_g",
+                "Ground vehicle: velocity along the runway (capture)",
+                "m/s",
+                0.0,
+                |m| m.u.vx_g,
+                |m, v| m.u.vx_g = v,
+            ),
+            (
+                "vy_g",
+                "Ground vehicle: velocity to the right (capture)",
+                "m/s",
+                0.0,
+                |m| m.u.vy_g,
+                |m, v| m.u.vy_g = v,
+            ),
+            (
+                "psi_g",
+                "Ground vehicle: heading of the platform (capture)",
+                "rad",
+                0.0,
+                |m| m.u.psi_g,
+                |m, v| m.u.psi_g = v,
+            ),
         ];
-        for (name, desc, get, set) in pos {
-            t.real_input(name, desc, get, set).unit("m").start(0.0);
+        for (name, desc, unit, start, get, set) in ground {
+            t.real_input(name, desc, get, set).unit(unit).start(start);
         }
-        ground_input!(
-            "vx_g",
-            vx_g,
-            "m/s",
-            0.0,
-            "Ground vehicle: velocity along the runway (capture)"
-        );
-        ground_input!(
-            "vy_g",
-            vy_g,
-            "m/s",
-            0.0,
-            "Ground vehicle: velocity to the right (capture)"
-        );
-        ground_input!(
-            "psi_g",
-            psi_g,
-            "rad",
-            0.0,
-            "Ground vehicle: heading of the platform (capture)"
-        );
         for (i, (name, desc)) in [
             ("wind_car_x", "The ground vehicle's flow field at the aircraft, along the runway (added to the wind)"),
             ("wind_car_y", "The ground vehicle's flow field at the aircraft, to the right"),

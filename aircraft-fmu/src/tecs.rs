@@ -355,9 +355,9 @@ pub fn evaluate(
     };
     let wsum = (w_spe + w_ske).max(1e-6);
     let gamma_ff = p.seb_r_ff * (seb_dot_sp + w_ske * ste_ach) * inv_gvk / wsum;
-    // Flare: the measured vertical acceleration against the one the height-rate error asks for
-    // (FL_PTCH_DAMP (h_dot_sp - h_dot) per FL_ALT_TC... as an acceleration: the error over the height
-    // time constant) damps the heave that gusts cause before it shows in the climb rate.
+    // Flare: the measured vertical acceleration against the one the height-rate error asks for (the
+    // error over the height time constant FW_T_ALT_TC) damps the heave that gusts cause before it
+    // shows in the climb rate.
     let acc_term = if hc.flare {
         let a_cmd = (h_dot_sp - m.h_dot) * inv_alt_tc;
         p.fl_acc_k * (a_cmd - s.h_ddot) * m.inv_g
