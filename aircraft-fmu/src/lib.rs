@@ -79,19 +79,9 @@ pub struct Params {
     pub v_k0: f64,
     pub chi0: f64,
     pub h_crash: f64,
-    // airframe
-    pub mass: f64,
-    pub jx: f64,
-    pub jy: f64,
-    pub jz: f64,
-    pub jxz: f64,
-    pub s_wing: f64,
-    pub b: f64,
-    pub c: f64,
-    pub rho: f64,
-    pub g: f64,
-    pub c_d_p: f64,
-    pub c_n_p: f64,
+    /// The airframe's numbers (Beard & McLain's Aerosonde by default); its derived constants are
+    /// recomputed at initialization.
+    pub airframe: Airframe,
     // wind
     pub wind_x: f64,
     pub wind_y: f64,
@@ -123,18 +113,7 @@ impl Default for Params {
             v_k0: 20.0,
             chi0: 0.0,
             h_crash: -1.0,
-            mass: params::MASS,
-            jx: params::JX,
-            jy: params::JY,
-            jz: params::JZ,
-            jxz: params::JXZ,
-            s_wing: params::S_WING,
-            b: params::B_SPAN,
-            c: params::C_CHORD,
-            rho: params::RHO,
-            g: params::GRAVITY,
-            c_d_p: params::C_D_P,
-            c_n_p: params::C_N_P,
+            airframe: Airframe::default(),
             wind_x: 0.0,
             wind_y: 0.0,
             wind_h: 0.0,
@@ -288,26 +267,6 @@ fn check_finite(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
 }
 
 impl Aircraft {
-    /// The airframe with the FMU's parameter overrides, derived constants computed.
-    fn airframe(&self) -> Airframe {
-        let p = &self.p;
-        let mut af = Airframe::aerosonde();
-        af.mass = p.mass;
-        af.jx = p.jx;
-        af.jy = p.jy;
-        af.jz = p.jz;
-        af.jxz = p.jxz;
-        af.s = p.s_wing;
-        af.b = p.b;
-        af.c = p.c;
-        af.rho = p.rho;
-        af.g = p.g;
-        af.c_d_p = p.c_d_p;
-        af.c_n_p = p.c_n_p;
-        af.derive();
-        af
-    }
-
     fn validate_controllers(&self) -> Result<(), ModelError> {
         let t = &self.p.tecs;
         let l = &self.p.lat;
@@ -628,7 +587,6 @@ impl Model for Aircraft {
             ("y0", p.y0, "m"),
             ("h0", p.h0, "m"),
             ("chi0", p.chi0, "rad"),
-            ("C_n_p", p.c_n_p, "1"),
             ("wind_x", p.wind_x, "m/s"),
             ("wind_y", p.wind_y, "m/s"),
             ("wind_h", p.wind_h, "m/s"),
@@ -670,7 +628,8 @@ impl Model for Aircraft {
                 p.mean_wind.w20
             )));
         }
-        let af = self.airframe();
+        let mut af = p.airframe.clone();
+        af.derive();
         af.validate().map_err(ModelError::new)?;
         self.validate_controllers()?;
         let prop = Propulsion::new(&af);

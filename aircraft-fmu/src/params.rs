@@ -98,7 +98,7 @@ pub const C_T0: f64 = 0.09357;
 
 /// Every number of the airframe model, with the inertia constants of Beard & McLain p. 36 precomputed
 /// (`Gamma`, `G1`..`G8`) so the equations of motion never recompute them.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Airframe {
     pub mass: f64,
     pub jx: f64,
@@ -178,6 +178,13 @@ pub struct Airframe {
     pub inv_jy: f64,
 }
 
+impl Default for Airframe {
+    /// The Aerosonde: the FMU's start values.
+    fn default() -> Self {
+        Self::aerosonde()
+    }
+}
+
 impl Airframe {
     /// The `mavsim_public` parameter set with `C_D_p = 0.043` and `C_n_p = -0.069`
     /// (`docs/aircraft-model.md`).
@@ -236,7 +243,20 @@ impl Airframe {
             c_t2: C_T2,
             c_t1: C_T1,
             c_t0: C_T0,
-            ..Default::default()
+            // Derived below.
+            k_induced: 0.0,
+            gamma: 0.0,
+            g1: 0.0,
+            g2: 0.0,
+            g3: 0.0,
+            g4: 0.0,
+            g5: 0.0,
+            g6: 0.0,
+            g7: 0.0,
+            g8: 0.0,
+            exp_m_alpha0: 0.0,
+            inv_mass: 0.0,
+            inv_jy: 0.0,
         };
         a.derive();
         a

@@ -507,45 +507,69 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     )
     .unit("m");
     // ---------------------------------------------------------------- parameters: airframe
-    t.parameter("mass", "Aircraft mass", fmi2_export::field!(p.mass))
-        .unit("kg")
-        .positive();
-    t.parameter("Jx", "Roll moment of inertia", fmi2_export::field!(p.jx))
-        .unit("kg.m2")
-        .positive();
-    t.parameter("Jy", "Pitch moment of inertia", fmi2_export::field!(p.jy))
-        .unit("kg.m2")
-        .positive();
-    t.parameter("Jz", "Yaw moment of inertia", fmi2_export::field!(p.jz))
-        .unit("kg.m2")
-        .positive();
-    t.parameter("Jxz", "Product of inertia", fmi2_export::field!(p.jxz))
-        .unit("kg.m2");
-    t.parameter("S_wing", "Wing area", fmi2_export::field!(p.s_wing))
+    t.parameter(
+        "mass",
+        "Aircraft mass",
+        fmi2_export::field!(p.airframe.mass),
+    )
+    .unit("kg")
+    .positive();
+    t.parameter(
+        "Jx",
+        "Roll moment of inertia",
+        fmi2_export::field!(p.airframe.jx),
+    )
+    .unit("kg.m2")
+    .positive();
+    t.parameter(
+        "Jy",
+        "Pitch moment of inertia",
+        fmi2_export::field!(p.airframe.jy),
+    )
+    .unit("kg.m2")
+    .positive();
+    t.parameter(
+        "Jz",
+        "Yaw moment of inertia",
+        fmi2_export::field!(p.airframe.jz),
+    )
+    .unit("kg.m2")
+    .positive();
+    t.parameter(
+        "Jxz",
+        "Product of inertia",
+        fmi2_export::field!(p.airframe.jxz),
+    )
+    .unit("kg.m2");
+    t.parameter("S_wing", "Wing area", fmi2_export::field!(p.airframe.s))
         .unit("m2")
         .positive();
-    t.parameter("b", "Wing span", fmi2_export::field!(p.b))
+    t.parameter("b", "Wing span", fmi2_export::field!(p.airframe.b))
         .unit("m")
         .positive();
-    t.parameter("c", "Mean aerodynamic chord", fmi2_export::field!(p.c))
-        .unit("m")
-        .positive();
-    t.parameter("rho", "Air density", fmi2_export::field!(p.rho))
+    t.parameter(
+        "c",
+        "Mean aerodynamic chord",
+        fmi2_export::field!(p.airframe.c),
+    )
+    .unit("m")
+    .positive();
+    t.parameter("rho", "Air density", fmi2_export::field!(p.airframe.rho))
         .unit("kg/m3")
         .positive();
-    t.parameter("g", "Gravity", fmi2_export::field!(p.g))
+    t.parameter("g", "Gravity", fmi2_export::field!(p.airframe.g))
         .unit("m/s2")
         .positive();
     t.parameter(
         "C_D_p",
         "Parasitic drag coefficient of the drag polar",
-        fmi2_export::field!(p.c_d_p),
+        fmi2_export::field!(p.airframe.c_d_p),
     )
     .unit("1");
     t.parameter(
         "C_n_p",
         "Yaw moment due to roll rate",
-        fmi2_export::field!(p.c_n_p),
+        fmi2_export::field!(p.airframe.c_n_p),
     )
     .unit("1");
     // ---------------------------------------------------------------- parameters: wind
