@@ -122,9 +122,78 @@ pub fn wrap_pi(a: f64) -> f64 {
     if r <= -PI { r + TAU } else { r }
 }
 
+/// The lateral autopilot as a controller object: its gains and limits, its state, the airframe numbers
+/// the course loop needs (the lateral force is `m a_lat`), and the washout gain of the present step.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Lateral {
+    /// Gains and limits, fixed after initialization.
+    pub p: LateralParams,
+    /// The controller state.
+    pub s: LateralState,
+    /// Aircraft mass, kg, and gravity, m/s^2.
+    mass: f64,
+    g: f64,
+    /// Washout gain `1 - e^{-dt/tau_yaw_washout}` for the step `gains_dt`.
+    k_wash: f64,
+    gains_dt: f64,
+}
+
+impl Lateral {
+    /// A controller with gains `p` and state `s` for an aircraft of mass `mass` (kg) under gravity `g`
+    /// (m/s^2).
+    pub fn new(p: LateralParams, s: LateralState, mass: f64, g: f64) -> Self {
+        Lateral {
+            p,
+            s,
+            mass,
+            g,
+            k_wash: 0.0,
+            gains_dt: f64::NAN,
+        }
+    }
+
+    /// The law for the course command `chi_des` at course `chi`, bank `phi` (rad), roll and yaw rates
+    /// (rad/s), over the coming internal step `dt` (s).
+    #[inline]
+    pub fn evaluate(
+        &self,
+        chi_des: f64,
+        chi: f64,
+        phi: f64,
+        roll_rate: f64,
+        yaw_rate: f64,
+        dt: f64,
+    ) -> LateralOut {
+        let (p, s) = (&self.p, &self.s);
+        evaluate(
+            p, s, chi_des, chi, phi, roll_rate, yaw_rate, self.mass, self.g, dt,
+        )
+    }
+
+    /// Advance the state by `dt` (s) after the law `o` was held over the step; `phi` (rad) and
+    /// `yaw_rate` (rad/s) are the measurements at its start.
+    #[inline]
+    pub fn update(&mut self, o: &LateralOut, phi: f64, yaw_rate: f64, dt: f64) {
+        if dt != self.gains_dt {
+            self.gains_dt = dt;
+            self.k_wash = crate::tecs::lp_gain(dt, self.p.tau_yd);
+        }
+        update(
+            &self.p,
+            &mut self.s,
+            o,
+            phi,
+            yaw_rate,
+            self.g,
+            self.k_wash,
+            dt,
+        );
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub fn evaluate(
+fn evaluate(
     p: &LateralParams,
     s: &LateralState,
     chi_des: f64,
@@ -173,7 +242,7 @@ pub fn evaluate(
 /// Advance the lateral controller state; `k_wash` is the washout filter gain for `dt`.
 #[allow(clippy::too_many_arguments)]
 #[inline]
-pub fn update(
+fn update(
     p: &LateralParams,
     s: &mut LateralState,
     o: &LateralOut,

@@ -59,11 +59,11 @@ use dynamics::{
 use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
 use forces::AeroModel;
 use kinematics::{State, V3, ix, mul, normalize_quaternion, rk4_reading, rot_body_to_ned};
-use lateral::{LateralOut, LateralParams, LateralState};
+use lateral::{Lateral, LateralOut, LateralParams, LateralState};
 use params::Airframe;
 use propulsion::Propulsion;
 use serde::{Deserialize, Serialize};
-use tecs::{HeightCmd, TecsMeas, TecsOut, TecsParams, TecsState};
+use tecs::{HeightCmd, Tecs, TecsMeas, TecsOut, TecsParams, TecsState};
 use trim::TrimTable;
 use wind::{Dryden, Gust, MeanWind, RotationalGusts};
 
@@ -215,8 +215,8 @@ pub struct Aircraft {
     flow_ref: Option<StageRef>,
     x: State,
     t: f64,
-    tecs: TecsState,
-    lat: LateralState,
+    tecs: Tecs,
+    lat: Lateral,
     dryden: Dryden,
     wind_steady: V3,
     law: Law,
@@ -230,11 +230,6 @@ pub struct Aircraft {
     initialized: bool,
     t_cmd_applied: f64,
     f_lat_cmd_applied: f64,
-    t_hold: f64,
-    gains_dt: f64,
-    k_ste: f64,
-    k_v: f64,
-    k_wash: f64,
     /// Trim at initialization (for outputs and tests).
     trim_thrust: f64,
     trim_residual: f64,
@@ -336,16 +331,6 @@ impl Aircraft {
         ]
     }
 
-    /// Recompute the exact filter gains for step `dt`.
-    fn gains_for(&mut self, dt: f64) {
-        if dt != self.gains_dt {
-            self.gains_dt = dt;
-            self.k_ste = tecs::lp_gain(dt, self.p.tecs.ste_r_tc);
-            self.k_v = tecs::lp_gain(dt, self.p.tecs.spd_r_tc);
-            self.k_wash = tecs::lp_gain(dt, self.p.lat.tau_yd);
-        }
-    }
-
     /// Evaluate the control law at the present state, time `self.t`, for the coming step `dt`.
     fn evaluate_law(&mut self, dt: f64, v_k_des: f64, chi_des: f64, hc: HeightCmd) {
         let x = &self.x;
@@ -392,24 +377,8 @@ impl Aircraft {
             trim: self.table.lookup(va),
             trim_turn: self.table.lookup(va * cos_phi.sqrt()),
         };
-        let hold = if self.p.thrust_hold {
-            Some(self.t_hold)
-        } else {
-            None
-        };
-        let to = tecs::evaluate(&self.p.tecs, &self.tecs, v_k_des, &hc, &meas, hold, dt);
-        let lo = lateral::evaluate(
-            &self.p.lat,
-            &self.lat,
-            chi_des,
-            chi,
-            phi,
-            x[ix::P],
-            x[ix::R],
-            self.af.mass,
-            self.af.g,
-            dt,
-        );
+        let to = self.tecs.evaluate(v_k_des, &hc, &meas, dt);
+        let lo = self.lat.evaluate(chi_des, chi, phi, x[ix::P], x[ix::R], dt);
         let act = Actuators {
             surfaces: forces::Surfaces {
                 de: to.delta_e,
@@ -504,14 +473,9 @@ impl Aircraft {
         if self.carried.is_some() {
             return tecs::EffortLine::default();
         }
-        let l = tecs::effort_line(
-            &self.p.tecs,
-            &self.tecs,
-            &self.law.tecs,
-            &self.law.meas,
-            self.u.v_k_des,
-            self.p.thrust_hold,
-        );
+        let l = self
+            .tecs
+            .effort_line(&self.law.tecs, &self.law.meas, self.u.v_k_des);
         self.line_cache.set(Some(l));
         l
     }
@@ -579,7 +543,6 @@ impl Model for Aircraft {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
-        self.p.tecs.derive();
         let p = self.p.clone();
         // ---- parameters
         for (n, v, u) in [
@@ -704,22 +667,23 @@ impl Model for Aircraft {
         let (turb0, rates0) = (self.dryden.gust, self.dryden.rates);
         self.dryden.gust = [0.0; 3];
         self.dryden.rates = [0.0; 3];
-        self.gains_dt = f64::NAN;
 
         // ---- controllers: initial states that reproduce the trim actuators exactly
-        self.t_hold = ft.thrust;
-        self.tecs = TecsState {
+        let state0 = TecsState {
             h_ref: p.h0,
             theta_sp_prev: ft.theta,
             ..Default::default()
         };
-        self.lat = LateralState {
+        let hold = p.thrust_hold.then_some(ft.thrust);
+        self.tecs = Tecs::new(p.tecs.clone(), state0, hold);
+        let lat0 = LateralState {
             a_lat_trim: self.af.g * ft.phi.tan(),
             phi_c_prev: ft.phi,
             tan_phi_max: p.lat.phi_max.tan(),
             da_trim: ft.act.surfaces.da,
             ..Default::default()
         };
+        self.lat = Lateral::new(p.lat.clone(), lat0, self.af.mass, self.af.g);
         let dt = p.dt_internal;
         let hc0 = HeightCmd {
             h_des: p.h0,
@@ -730,12 +694,12 @@ impl Model for Aircraft {
         let (vk0, chi_0) = (self.law.meas.v_k, self.law.chi);
         self.evaluate_law(dt, vk0, chi_0, hc0);
         // Thrust: the integrator takes the difference between the full and the level-table trim.
-        self.tecs.i_thr = ft.thrust - self.law.tecs.t_cmd;
+        self.tecs.s.i_thr = ft.thrust - self.law.tecs.t_cmd;
         // Pitch: the setpoint that gives the trim elevator through the pitch loop.
         let theta_needed =
             ft.theta + (ft.act.surfaces.de - self.law.meas.trim_turn.de) / tp.kp_theta;
-        self.tecs.i_pitch = theta_needed - self.law.tecs.theta_sp_unc;
-        self.tecs.theta_sp_prev = theta_needed;
+        self.tecs.s.i_pitch = theta_needed - self.law.tecs.theta_sp_unc;
+        self.tecs.s.theta_sp_prev = theta_needed;
         self.evaluate_law(dt, vk0, chi_0, hc0);
         let (de_err, t_err, da_err) = (
             (self.law.act.surfaces.de - ft.act.surfaces.de).abs(),
@@ -785,7 +749,6 @@ impl Model for Aircraft {
             self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
             self.inputs_written = false;
         }
-        self.gains_for(dt);
         // The law is borrowed, not copied, while the state and the controller states advance.
         let law = &self.law;
         // New turbulence sample for this step (zero-order hold over the RK4 stages).
@@ -850,30 +813,10 @@ impl Model for Aircraft {
         let m = &law.meas;
         let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
         let ste_dot_raw = m.g * m.h_dot + m.v_k * v_dot_raw;
-        self.tecs.h_ddot = -a[2];
-        tecs::update(
-            &self.p.tecs,
-            &mut self.tecs,
-            &law.tecs,
-            m,
-            self.p.thrust_hold,
-            v_dot_raw,
-            ste_dot_raw,
-            self.k_ste,
-            self.k_v,
-            dt,
-        );
+        self.tecs.s.h_ddot = -a[2];
+        self.tecs.update(&law.tecs, m, v_dot_raw, ste_dot_raw, dt);
         // The yaw rate at the step start is the law's (the law was evaluated at that state).
-        lateral::update(
-            &self.p.lat,
-            &mut self.lat,
-            &law.lat,
-            law.phi,
-            law.r,
-            self.af.g,
-            self.k_wash,
-            dt,
-        );
+        self.lat.update(&law.lat, law.phi, law.r, dt);
         self.t = t + dt;
 
         if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {

@@ -280,7 +280,7 @@ fn v_floor(v: f64) -> f64 {
 
 /// The TECS law at the present state (module docs). `thrust_hold` replaces the thrust law by a constant
 /// command (energy test mode). `dt` is the coming internal step (pitch-setpoint rate limit only).
-pub fn evaluate(
+fn evaluate(
     p: &TecsParams,
     s: &TecsState,
     v_k_des: f64,
@@ -458,11 +458,81 @@ pub fn lp_gain(dt: f64, tau: f64) -> f64 {
     -(-dt / tau).exp_m1()
 }
 
+/// The Total Energy Control System as a controller object, in the manner of PX4's `TECS` class
+/// (`src/lib/tecs`): its parameters, its state, and the exact filter gains of the present internal
+/// step. The aircraft evaluates the law at the start of each internal step ([`Tecs::evaluate`]),
+/// holds its commands over the step, and then advances the state ([`Tecs::update`]).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tecs {
+    /// The parameters (PX4 names), fixed after initialization, derived constants computed.
+    pub p: TecsParams,
+    /// The controller state.
+    pub s: TecsState,
+    /// The energy test mode: a constant thrust command, N, in place of the thrust law.
+    pub thrust_hold: Option<f64>,
+    /// Filter gains `1 - e^{-dt/tau}` of the STE-rate and speed-rate filters for the step `gains_dt`.
+    k_ste: f64,
+    k_v: f64,
+    gains_dt: f64,
+}
+
+impl Tecs {
+    /// A controller with parameters `p` (derived constants are computed here) and state `s`.
+    pub fn new(mut p: TecsParams, s: TecsState, thrust_hold: Option<f64>) -> Self {
+        p.derive();
+        Tecs {
+            p,
+            s,
+            thrust_hold,
+            k_ste: 0.0,
+            k_v: 0.0,
+            gains_dt: f64::NAN,
+        }
+    }
+
+    /// The law at the present state for the commands `v_k_des` (m/s) and `hc`, measurements `m`, over
+    /// the coming internal step `dt` (s).
+    #[inline]
+    pub fn evaluate(&self, v_k_des: f64, hc: &HeightCmd, m: &TecsMeas, dt: f64) -> TecsOut {
+        evaluate(&self.p, &self.s, v_k_des, hc, m, self.thrust_hold, dt)
+    }
+
+    /// Advance the state by `dt` (s) after the law `o` (evaluated with the measurements `m`) was held
+    /// over the step. `v_dot_raw` (m/s^2) and `ste_dot_raw` (m^2/s^3) are the measured ground-speed
+    /// and specific-total-energy rates at the start of the step.
+    #[inline]
+    pub fn update(&mut self, o: &TecsOut, m: &TecsMeas, v_dot_raw: f64, ste_dot_raw: f64, dt: f64) {
+        if dt != self.gains_dt {
+            self.gains_dt = dt;
+            self.k_ste = lp_gain(dt, self.p.ste_r_tc);
+            self.k_v = lp_gain(dt, self.p.spd_r_tc);
+        }
+        let gains = (self.k_ste, self.k_v);
+        update(
+            &self.p,
+            &mut self.s,
+            o,
+            m,
+            self.thrust_hold.is_some(),
+            v_dot_raw,
+            ste_dot_raw,
+            gains,
+            dt,
+        );
+    }
+
+    /// The thrust command over the whole range of speed commands at the state the law `o` was
+    /// evaluated at ([`EffortLine`]).
+    pub fn effort_line(&self, o: &TecsOut, m: &TecsMeas, v_k_des: f64) -> EffortLine {
+        effort_line(&self.p, &self.s, o, m, v_k_des, self.thrust_hold.is_some())
+    }
+}
+
 /// Advance the controller state by `dt` after the law `o` was applied. `v_dot_raw` (m/s^2) and
-/// `ste_dot_raw` (m^2/s^3) are the measurements at the start of the step; `k_ste`, `k_v` the filter
+/// `ste_dot_raw` (m^2/s^3) are the measurements at the start of the step; `(k_ste, k_v)` the filter
 /// gains for `dt` ([`lp_gain`]).
 #[allow(clippy::too_many_arguments)]
-pub fn update(
+fn update(
     p: &TecsParams,
     s: &mut TecsState,
     o: &TecsOut,
@@ -470,8 +540,7 @@ pub fn update(
     thrust_hold: bool,
     v_dot_raw: f64,
     ste_dot_raw: f64,
-    k_ste: f64,
-    k_v: f64,
+    (k_ste, k_v): (f64, f64),
     dt: f64,
 ) {
     let inv_vk = 1.0 / v_floor(m.v_k);
@@ -524,7 +593,7 @@ pub struct EffortLine {
 }
 
 /// [`EffortLine`] of the law `o` = [`evaluate`]`(p, s, v_k_des, _, m, thrust_hold, _)`.
-pub fn effort_line(
+fn effort_line(
     p: &TecsParams,
     s: &TecsState,
     o: &TecsOut,
@@ -906,7 +975,7 @@ mod tests {
         assert_eq!(o.t_cmd, 8.0);
         assert!(o.ste_dot_sp > o.ste_dot_est);
         let before = s;
-        update(&p, &mut s, &o, &m, false, 0.0, 0.0, 0.0, 0.0, 1e-3);
+        update(&p, &mut s, &o, &m, false, 0.0, 0.0, (0.0, 0.0), 1e-3);
         assert_eq!(
             s.i_thr, before.i_thr,
             "thrust integrator moved while saturated"
@@ -925,8 +994,7 @@ mod tests {
             false,
             0.0,
             0.0,
-            0.0,
-            0.0,
+            (0.0, 0.0),
             1e-3,
         );
         assert_eq!(s2.i_pitch, keep);
