@@ -12,7 +12,7 @@ use crate::forces::{
 };
 use crate::ground_effect::GroundEffect;
 use crate::kinematics::{
-    M3, State, V3, add_applied_loads, ix, mul, mul_t, rigid_body_kinematics, rot_body_to_ned,
+    M3, State, V3, add_applied_loads, attitude, ix, rigid_body_kinematics, rot_body_to_ned,
 };
 use crate::params::Airframe;
 use crate::propulsion::Propulsion;
@@ -28,12 +28,12 @@ pub struct Actuators {
 /// Air-relative body velocity `v_b - R^T w_ned - turbulence_body` (Beard & McLain section 4.4).
 #[inline]
 pub fn air_relative_velocity(x: &State, rot: &M3, wind_ned: V3, turb_body: V3) -> V3 {
-    let wb = mul_t(rot, wind_ned);
-    [
+    let wb = rot.tr_mul(&wind_ned);
+    V3::new(
         x[ix::U] - wb[0] - turb_body[0],
         x[ix::V] - wb[1] - turb_body[1],
         x[ix::W] - wb[2] - turb_body[2],
-    ]
+    )
 }
 
 /// Everything the derivative needs that is constant over one internal step (the actuators are held):
@@ -89,8 +89,8 @@ pub fn derivative(
 ) {
     let aero = AeroModel::new(af);
     let held = Held::new(&aero, prop, act);
-    let wind = (wind_ned != [0.0; 3]).then_some(wind_ned);
-    derivative_held(af, prop, &held, x, wind, turb_body, [0.0; 3], dx, &mut None);
+    let wind = (wind_ned != V3::zeros()).then_some(wind_ned);
+    derivative_held(af, prop, &held, x, wind, turb_body, V3::zeros(), dx, &mut None);
 }
 
 /// [`derivative`] with the step's [`Held`] constants, for the RK4 stages (`wind_ned = None`: no wind;
@@ -113,16 +113,16 @@ pub fn derivative_held(
     dx: &mut State,
     stage_ref: &mut Option<StageRef>,
 ) -> M3 {
-    let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
+    let rot = rot_body_to_ned(&attitude(x));
     rigid_body_kinematics(af, x, &rot, dx);
     let vr = match wind_ned {
         Some(w) => air_relative_velocity(x, &rot, w, turb_body),
         // No wind: nothing to rotate.
-        None => [
+        None => V3::new(
             x[ix::U] - turb_body[0],
             x[ix::V] - turb_body[1],
             x[ix::W] - turb_body[2],
-        ],
+        ),
     };
     let mut near = None;
     if let Some(s) = stage_ref.as_ref()
@@ -149,20 +149,20 @@ pub fn derivative_held(
     // McLain's propeller addendum), through the inverse inertia into roll and yaw. The stall-blend
     // part of the force is added last (it is the end of the longest dependency chain).
     add_applied_loads(
-        [a.f0[0] + thrust_m, a.f0[1], a.f0[2]],
-        [sigma * a.fs[0], 0.0, sigma * a.fs[2]],
-        [
+        V3::new(a.f0[0] + thrust_m, a.f0[1], a.f0[2]),
+        V3::new(sigma * a.fs[0], 0.0, sigma * a.fs[2]),
+        V3::new(
             a.w[0] - af.g3 * pr.torque,
             a.w[1],
             a.w[2] - af.g4 * pr.torque,
-        ],
+        ),
         dx,
     );
-    let fa = [
+    let fa = V3::new(
         a.f0[0] + sigma * a.fs[0],
         a.f0[1],
         a.f0[2] + sigma * a.fs[2],
-    ];
+    );
     dx[ix::W_THRUST] = thrust_m * vr[0];
     dx[ix::W_AERO] = fa[0] * vr[0] + fa[1] * vr[1] + fa[2] * vr[2];
     rot
@@ -188,12 +188,9 @@ fn new_reference(af: &Airframe, vr: V3, stage_ref: &mut Option<StageRef>) -> (Ai
 pub fn inertial_acceleration(x: &State, rot: &M3, dx: &State) -> V3 {
     let (u, v, w) = (x[ix::U], x[ix::V], x[ix::W]);
     let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
-    mul(
-        rot,
-        [
-            dx[ix::U] + q * w - r * v,
-            dx[ix::V] + r * u - p * w,
-            dx[ix::W] + p * v - q * u,
-        ],
+    rot * V3::new(
+        dx[ix::U] + q * w - r * v,
+        dx[ix::V] + r * u - p * w,
+        dx[ix::W] + p * v - q * u,
     )
 }

@@ -237,7 +237,7 @@ pub fn aero_forces_moments(
             + af.c_n_r * rn
             + af.c_n_delta_a * s.da
             + af.c_n_delta_r * s.dr);
-    ([fx, fy, fz], [l, m, n])
+    (V3::new(fx, fy, fz), V3::new(l, m, n))
 }
 
 /// Degree of [`SigmaSeries`].
@@ -515,13 +515,13 @@ impl AeroHeld<'_> {
         let drag = qs_m * c_d + w_m * (m.cdq * q);
         let fy = qs_m * (self.cy_held + m.cyb * beta) + w_m * (m.cyp * p + m.cyr * r);
         AeroSpecific {
-            f0: [sa * lift0 - ca * drag, fy, -sa * drag - ca * lift0],
-            fs: [sa * lift_s, 0.0, -ca * lift_s],
-            w: [
+            f0: V3::new(sa * lift0 - ca * drag, fy, -sa * drag - ca * lift0),
+            fs: V3::new(sa * lift_s, 0.0, -ca * lift_s),
+            w: V3::new(
                 qs * (self.p_held + m.pb * beta) + w * (m.pp * p + m.pr * r),
                 qs * (self.m_held + m.ma * alpha) + w * (m.mq * q),
                 qs * (self.r_held + m.rb * beta) + w * (m.rp * p + m.rr * r),
-            ],
+            ),
         }
     }
 }

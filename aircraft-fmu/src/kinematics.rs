@@ -3,7 +3,10 @@
 //! RK4.
 //!
 //! Frame: the runway frame is NED with north = runway axis (`x`), east = right of the runway (`y`),
-//! down = `-h`. Body axes: x forward, y right wing, z down.
+//! down = `-h`. Body axes: x forward, y right wing, z down. Vectors, matrices and quaternions are
+//! `nalgebra`'s fixed-size types; the state is a plain array (RK4 works on it component-wise).
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// Number of integrated states: 13 rigid-body states plus two specific-work integrals (J/kg) used to
 /// account for the energy put in by thrust and taken out by the aerodynamic force.
@@ -31,85 +34,57 @@ pub mod ix {
 }
 
 pub type State = [f64; NS];
-pub type V3 = [f64; 3];
-pub type M3 = [[f64; 3]; 3];
+/// A 3-vector (NED or body axes), `nalgebra`'s fixed-size type.
+pub type V3 = Vector3<f64>;
+/// A 3x3 matrix (rotations), `nalgebra`'s fixed-size type.
+pub type M3 = Matrix3<f64>;
 
-/// Rotation body -> NED from a (not necessarily unit) quaternion `e = (e0, e1, e2, e3)` (Beard & McLain
-/// eq. B.3). Within an RK4 stage the quaternion is used as integrated; it is renormalised after each step.
+/// The attitude quaternion `e = (e0, e1, e2, e3)` of the state (Beard & McLain's `e0` is the scalar
+/// part), as integrated: not necessarily of unit norm within an RK4 step.
 #[inline(always)]
-pub fn rot_body_to_ned(e0: f64, e1: f64, e2: f64, e3: f64) -> M3 {
+pub fn attitude(x: &State) -> Quaternion<f64> {
+    Quaternion::new(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3])
+}
+
+/// Write a unit attitude quaternion into the state.
+#[inline]
+pub fn set_attitude(x: &mut State, e: &UnitQuaternion<f64>) {
+    x[ix::E0] = e.w;
+    x[ix::E1] = e.i;
+    x[ix::E2] = e.j;
+    x[ix::E3] = e.k;
+}
+
+/// Rotation body -> NED from a (not necessarily unit) quaternion (Beard & McLain eq. B.3). Within an
+/// RK4 stage the quaternion is used as integrated (the book's form, whose rows are the rotation scaled
+/// by `|e|^2`, not `nalgebra`'s unit-quaternion form); it is renormalised after each step.
+#[inline(always)]
+pub fn rot_body_to_ned(e: &Quaternion<f64>) -> M3 {
+    let (e0, e1, e2, e3) = (e.w, e.i, e.j, e.k);
     let (e00, e11, e22, e33) = (e0 * e0, e1 * e1, e2 * e2, e3 * e3);
-    [
-        [
-            e11 + e00 - e22 - e33,
-            2.0 * (e1 * e2 - e3 * e0),
-            2.0 * (e1 * e3 + e2 * e0),
-        ],
-        [
-            2.0 * (e1 * e2 + e3 * e0),
-            e22 + e00 - e11 - e33,
-            2.0 * (e2 * e3 - e1 * e0),
-        ],
-        [
-            2.0 * (e1 * e3 - e2 * e0),
-            2.0 * (e2 * e3 + e1 * e0),
-            e33 + e00 - e11 - e22,
-        ],
-    ]
+    M3::new(
+        e11 + e00 - e22 - e33,
+        2.0 * (e1 * e2 - e3 * e0),
+        2.0 * (e1 * e3 + e2 * e0),
+        2.0 * (e1 * e2 + e3 * e0),
+        e22 + e00 - e11 - e33,
+        2.0 * (e2 * e3 - e1 * e0),
+        2.0 * (e1 * e3 - e2 * e0),
+        2.0 * (e2 * e3 + e1 * e0),
+        e33 + e00 - e11 - e22,
+    )
 }
 
-/// `R v`.
-#[inline(always)]
-pub fn mul(r: &M3, v: V3) -> V3 {
-    [
-        r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
-        r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
-        r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
-    ]
+/// Attitude from 3-2-1 Euler angles (roll `phi`, pitch `theta`, yaw `psi`), rad.
+pub fn quat_from_euler(phi: f64, theta: f64, psi: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_euler_angles(phi, theta, psi)
 }
 
-/// `R^T v`.
-#[inline(always)]
-pub fn mul_t(r: &M3, v: V3) -> V3 {
-    [
-        r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
-        r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
-        r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
-    ]
-}
-
-/// Quaternion from 3-2-1 Euler angles (roll `phi`, pitch `theta`, yaw `psi`), rad.
-pub fn quat_from_euler(phi: f64, theta: f64, psi: f64) -> [f64; 4] {
-    let (sp, cp) = (0.5 * phi).sin_cos();
-    let (st, ct) = (0.5 * theta).sin_cos();
-    let (ss, cs) = (0.5 * psi).sin_cos();
-    [
-        cs * ct * cp + ss * st * sp,
-        cs * ct * sp - ss * st * cp,
-        cs * st * cp + ss * ct * sp,
-        ss * ct * cp - cs * st * sp,
-    ]
-}
-
-/// Roll from a unit quaternion, rad.
+/// Roll, pitch and yaw (3-2-1 Euler angles, rad; yaw is the heading from the runway axis towards `y`,
+/// in (-pi, pi]) of the attitude of the state.
 #[inline]
-pub fn phi_of(e: &[f64]) -> f64 {
-    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
-    (2.0 * (e0 * e1 + e2 * e3)).atan2(e0 * e0 + e3 * e3 - e1 * e1 - e2 * e2)
-}
-
-/// Pitch from a unit quaternion, rad (argument clamped so rounding cannot give NaN).
-#[inline]
-pub fn theta_of(e: &[f64]) -> f64 {
-    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
-    (2.0 * (e0 * e2 - e1 * e3)).clamp(-1.0, 1.0).asin()
-}
-
-/// Yaw (heading from the runway axis towards `y`) from a unit quaternion, rad in (-pi, pi].
-#[inline]
-pub fn psi_of(e: &[f64]) -> f64 {
-    let (e0, e1, e2, e3) = (e[0], e[1], e[2], e[3]);
-    (2.0 * (e0 * e3 + e1 * e2)).atan2(e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3)
+pub fn euler_of(x: &State) -> (f64, f64, f64) {
+    UnitQuaternion::new_unchecked(attitude(x)).euler_angles()
 }
 
 /// Derivative of the 13 rigid-body states (Beard & McLain eqs. 3.14-3.17 with the quaternion form B.1),
@@ -124,15 +99,15 @@ pub fn rigid_body_kinematics(af: &crate::params::Airframe, x: &State, rot: &M3, 
     let (e0, e1, e2, e3) = (x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
     let (p, q, r) = (x[ix::P], x[ix::Q], x[ix::R]);
     // Position: p_dot = R_b^i v_b.
-    let pd = mul(rot, [u, v, w]);
+    let pd = rot * V3::new(u, v, w);
     dx[ix::PN] = pd[0];
     dx[ix::PE] = pd[1];
     dx[ix::PD] = pd[2];
     // Translation: v_dot = -omega x v + R^T (0, 0, g) + f/m (f added later).
     let g = af.g;
-    dx[ix::U] = r * v - q * w + g * rot[2][0];
-    dx[ix::V] = p * w - r * u + g * rot[2][1];
-    dx[ix::W] = q * u - p * v + g * rot[2][2];
+    dx[ix::U] = r * v - q * w + g * rot[(2, 0)];
+    dx[ix::V] = p * w - r * u + g * rot[(2, 1)];
+    dx[ix::W] = q * u - p * v + g * rot[(2, 2)];
     // Attitude: e_dot = 1/2 Omega(p, q, r) e.
     dx[ix::E0] = 0.5 * (-p * e1 - q * e2 - r * e3);
     dx[ix::E1] = 0.5 * (p * e0 + r * e2 - q * e3);
@@ -162,17 +137,14 @@ pub fn add_applied_loads(f0: V3, f1: V3, w: V3, dx: &mut State) {
 /// Renormalise the quaternion part of the state (after each RK4 step, `docs/aircraft-model.md`, section 2).
 #[inline]
 pub fn normalize_quaternion(x: &mut State) {
-    let n = (x[ix::E0] * x[ix::E0]
-        + x[ix::E1] * x[ix::E1]
-        + x[ix::E2] * x[ix::E2]
-        + x[ix::E3] * x[ix::E3])
-        .sqrt();
+    let e = attitude(x);
+    let n = e.norm();
     if n > 0.0 && n.is_finite() {
-        let k = 1.0 / n;
-        x[ix::E0] *= k;
-        x[ix::E1] *= k;
-        x[ix::E2] *= k;
-        x[ix::E3] *= k;
+        let e = e * (1.0 / n);
+        x[ix::E0] = e.w;
+        x[ix::E1] = e.i;
+        x[ix::E2] = e.j;
+        x[ix::E3] = e.k;
     }
 }
 
@@ -238,21 +210,19 @@ mod tests {
             (0.7, 1.2, 1.0),
         ] {
             let e = quat_from_euler(phi, theta, psi);
-            let n: f64 = e.iter().map(|x| x * x).sum();
-            assert!((n - 1.0).abs() < 1e-14);
-            assert!((phi_of(&e) - phi).abs() < 1e-12);
-            assert!((theta_of(&e) - theta).abs() < 1e-12);
-            assert!((psi_of(&e) - psi).abs() < 1e-12);
-            let r = rot_body_to_ned(e[0], e[1], e[2], e[3]);
-            for i in 0..3 {
-                for j in 0..3 {
-                    let d: f64 = (0..3).map(|k| r[i][k] * r[j][k]).sum();
-                    let want = if i == j { 1.0 } else { 0.0 };
-                    assert!((d - want).abs() < 1e-14);
-                }
-            }
+            assert!((e.norm() - 1.0).abs() < 1e-14);
+            let mut x = [0.0; NS];
+            set_attitude(&mut x, &e);
+            let (phi_, theta_, psi_) = euler_of(&x);
+            assert!((phi_ - phi).abs() < 1e-12);
+            assert!((theta_ - theta).abs() < 1e-12);
+            assert!((psi_ - psi).abs() < 1e-12);
+            let r = rot_body_to_ned(&attitude(&x));
+            // Orthonormal, and the book's form equals nalgebra's rotation of the unit quaternion.
+            assert!((r * r.transpose() - M3::identity()).norm() < 1e-14);
+            assert!((r - *e.to_rotation_matrix().matrix()).norm() < 1e-14);
             // Body x axis points along the heading and pitch: R [1 0 0] = (ct cs, ct ss, -st).
-            let xb = mul(&r, [1.0, 0.0, 0.0]);
+            let xb = r * V3::x();
             assert!((xb[0] - theta.cos() * psi.cos()).abs() < 1e-12);
             assert!((xb[1] - theta.cos() * psi.sin()).abs() < 1e-12);
             assert!((xb[2] + theta.sin()).abs() < 1e-12);

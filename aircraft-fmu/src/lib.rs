@@ -58,7 +58,7 @@ use dynamics::{
 };
 use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
 use forces::AeroModel;
-use kinematics::{State, V3, ix, mul, normalize_quaternion, rk4_reading, rot_body_to_ned};
+use kinematics::{State, V3, attitude, ix, normalize_quaternion, rk4_reading, rot_body_to_ned};
 use lateral::{Lateral, LateralOut, LateralParams, LateralState};
 use params::Airframe;
 use propulsion::Propulsion;
@@ -324,41 +324,37 @@ impl Aircraft {
     /// NED, m/s.
     fn steady_wind(&self) -> V3 {
         let wm = self.p.mean_wind.ned(-self.x[ix::PD]);
-        [
-            self.wind_steady[0] + wm[0],
-            self.wind_steady[1] + wm[1],
-            self.wind_steady[2] + wm[2],
-        ]
+        self.wind_steady + wm
     }
 
     /// Evaluate the control law at the present state, time `self.t`, for the coming step `dt`.
     fn evaluate_law(&mut self, dt: f64, v_k_des: f64, chi_des: f64, hc: HeightCmd) {
         let x = &self.x;
-        let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
-        let v_ned = mul(&rot, [x[ix::U], x[ix::V], x[ix::W]]);
+        let rot = rot_body_to_ned(&attitude(x));
+        let v_ned = rot * V3::new(x[ix::U], x[ix::V], x[ix::W]);
         let gn = self.p.gust.ned(self.t);
         let wc = self.u.wind_car;
         let ws = self.steady_wind();
-        let wind_ned = [
+        let wind_ned = V3::new(
             ws[0] + gn[0] + wc[0],
             ws[1] + gn[1] + wc[1],
             ws[2] + gn[2] - wc[2],
-        ];
+        );
         let turb = self.dryden.gust;
-        let vr = if wind_ned == [0.0; 3] {
+        let vr = if wind_ned == V3::zeros() {
             // No wind: nothing to rotate.
-            [x[ix::U] - turb[0], x[ix::V] - turb[1], x[ix::W] - turb[2]]
+            V3::new(x[ix::U] - turb[0], x[ix::V] - turb[1], x[ix::W] - turb[2])
         } else {
             air_relative_velocity(x, &rot, wind_ned, turb)
         };
         let va = (vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]).sqrt();
         let v_k = (v_ned[0] * v_ned[0] + v_ned[1] * v_ned[1]).sqrt();
         let chi = fastmath::atan2(v_ned[1], v_ned[0]);
-        let phi = fastmath::atan2(rot[2][1], rot[2][2]);
-        let theta = fastmath::asin(-rot[2][0]);
+        let phi = fastmath::atan2(rot[(2, 1)], rot[(2, 2)]);
+        let theta = fastmath::asin(-rot[(2, 0)]);
         // cos(phi) from the rotation; floored at 60 deg bank for the turn compensation.
-        let c_ = (rot[2][1] * rot[2][1] + rot[2][2] * rot[2][2]).sqrt();
-        let cos_phi = if c_ > 0.0 { rot[2][2] / c_ } else { 1.0 }.max(0.5);
+        let c_ = (rot[(2, 1)] * rot[(2, 1)] + rot[(2, 2)] * rot[(2, 2)]).sqrt();
+        let cos_phi = if c_ > 0.0 { rot[(2, 2)] / c_ } else { 1.0 }.max(0.5);
         let (t_min, t_max) = self.prop.thrust_limits(va);
         let meas = TecsMeas {
             h: -x[ix::PD],
@@ -426,11 +422,9 @@ impl Aircraft {
         x[ix::PN] = xg + cs * off[0] - sn * off[1];
         x[ix::PE] = yg + sn * off[0] + cs * off[1];
         x[ix::PD] = -off[2];
-        let rot = rot_body_to_ned(x[ix::E0], x[ix::E1], x[ix::E2], x[ix::E3]);
-        let v_ned = [u.vx_g, u.vy_g, 0.0];
-        for (i, k) in [ix::U, ix::V, ix::W].into_iter().enumerate() {
-            x[k] = rot[0][i] * v_ned[0] + rot[1][i] * v_ned[1] + rot[2][i] * v_ned[2];
-        }
+        let v_ned = V3::new(u.vx_g, u.vy_g, 0.0);
+        let v_b = rot_body_to_ned(&attitude(x)).tr_mul(&v_ned);
+        (x[ix::U], x[ix::V], x[ix::W]) = (v_b[0], v_b[1], v_b[2]);
         for k in [ix::P, ix::Q, ix::R] {
             x[k] = 0.0;
         }
@@ -498,7 +492,7 @@ impl Aircraft {
     }
     /// Heading, rad.
     pub fn psi(&self) -> f64 {
-        kinematics::psi_of(&self.x[ix::E0..=ix::E3])
+        kinematics::euler_of(&self.x).2
     }
     /// Thrust at the present throttle and airspeed, N.
     pub fn thrust(&self) -> f64 {
@@ -599,14 +593,10 @@ impl Model for Aircraft {
         let table = TrimTable::new(&af).map_err(ModelError::new)?;
 
         // ---- trim at the initial speed, course and wind
-        let wind_steady = [p.wind_x, p.wind_y, -p.wind_h];
+        let wind_steady = V3::new(p.wind_x, p.wind_y, -p.wind_h);
         let wm = p.mean_wind.ned(p.h0);
         let gn = p.gust.ned(start_time);
-        let wind0 = [
-            wind_steady[0] + wm[0] + gn[0],
-            wind_steady[1] + wm[1] + gn[1],
-            wind_steady[2] + wm[2] + gn[2],
-        ];
+        let wind0 = wind_steady + wm + gn;
         let ft = trim::full_trim(&af, &prop, &table, p.v_k0, p.chi0, wind0).map_err(|e| {
             ModelError::new(format!(
                 "parameter V_k0 = {} m/s (with wind {:?} m/s): {e}",
@@ -665,8 +655,8 @@ impl Model for Aircraft {
         );
         // Trim is solved in the mean wind; the turbulence sample at t0 is not part of it.
         let (turb0, rates0) = (self.dryden.gust, self.dryden.rates);
-        self.dryden.gust = [0.0; 3];
-        self.dryden.rates = [0.0; 3];
+        self.dryden.gust = V3::zeros();
+        self.dryden.rates = V3::zeros();
 
         // ---- controllers: initial states that reproduce the trim actuators exactly
         let state0 = TecsState {
@@ -755,7 +745,7 @@ impl Model for Aircraft {
         let turb = if self.dryden.intensity > 0 {
             self.dryden.step(dt, law.meas.v_a, law.meas.h)
         } else {
-            [0.0; 3]
+            V3::zeros()
         };
         let turb_rates = self.dryden.rates;
         let w0 = self.steady_wind();
@@ -772,17 +762,17 @@ impl Model for Aircraft {
         // Wind (steady + gust) at the stage times t, t + dt/2 (twice), t + dt; None in still air.
         // Steady wind plus the car's flow field (held over the step, like its input).
         let wc = self.u.wind_car;
-        let ws = [w0[0] + wc[0], w0[1] + wc[1], w0[2] - wc[2]];
+        let ws = V3::new(w0[0] + wc[0], w0[1] + wc[1], w0[2] - wc[2]);
         let gust = &self.p.gust;
         let wind_at = |ts: f64| {
             let gn = gust.ned(ts);
-            let w = [ws[0] + gn[0], ws[1] + gn[1], ws[2] + gn[2]];
-            (w != [0.0; 3]).then_some(w)
+            let w = ws + gn;
+            (w != V3::zeros()).then_some(w)
         };
         let wind_mid = wind_at(t + 0.5 * dt);
         let winds = [wind_at(t), wind_mid, wind_mid, wind_at(t + dt)];
         // Inertial acceleration at the step start for the filters (RK4's first stage = accelerometer).
-        let mut a = [0.0; 3];
+        let mut a = V3::zeros();
         let mut stage = 0;
         // The derivative reads the velocities, attitude and rates only (not position, not work).
         rk4_reading::<{ ix::U }, { ix::R + 1 }, _>(

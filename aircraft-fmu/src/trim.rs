@@ -16,7 +16,7 @@
 
 use crate::dynamics::{Actuators, derivative};
 use crate::forces::{Surfaces, aero_forces_moments, air_data};
-use crate::kinematics::{NS, State, V3, ix, mul_t, quat_from_euler, rot_body_to_ned};
+use crate::kinematics::{NS, State, V3, attitude, ix, quat_from_euler, rot_body_to_ned, set_attitude};
 use crate::params::Airframe;
 use crate::propulsion::Propulsion;
 use serde::{Deserialize, Serialize};
@@ -165,19 +165,14 @@ fn wrap_pi(a: f64) -> f64 {
 
 fn build(z: &[f64; 9], wind_ned: V3) -> (State, Actuators) {
     let (alpha, beta, phi, theta, psi, va) = (z[0], z[1], z[2], z[3], z[4], z[5]);
-    let e = quat_from_euler(phi, theta, psi);
-    let rot = rot_body_to_ned(e[0], e[1], e[2], e[3]);
-    let wb = mul_t(&rot, wind_ned);
+    let mut x = [0.0; NS];
+    set_attitude(&mut x, &quat_from_euler(phi, theta, psi));
+    let wb = rot_body_to_ned(&attitude(&x)).tr_mul(&wind_ned);
     let (sa, ca) = alpha.sin_cos();
     let (sb, cb) = beta.sin_cos();
-    let mut x = [0.0; NS];
     x[ix::U] = va * ca * cb + wb[0];
     x[ix::V] = va * sb + wb[1];
     x[ix::W] = va * sa * cb + wb[2];
-    x[ix::E0] = e[0];
-    x[ix::E1] = e[1];
-    x[ix::E2] = e[2];
-    x[ix::E3] = e[3];
     let act = Actuators {
         surfaces: Surfaces {
             de: z[6],
@@ -199,7 +194,7 @@ fn residual(
 ) -> [f64; 9] {
     let (x, act) = build(z, wind_ned);
     let mut dx = [0.0; NS];
-    derivative(af, prop, &x, &act, wind_ned, [0.0; 3], &mut dx);
+    derivative(af, prop, &x, &act, wind_ned, V3::zeros(), &mut dx);
     let (vn, ve, vd) = (dx[ix::PN], dx[ix::PE], dx[ix::PD]);
     [
         dx[ix::U],
@@ -374,14 +369,14 @@ mod tests {
         let prop = Propulsion::new(&af);
         let tab = TrimTable::new(&af).unwrap();
         for &(vk, chi, wind) in &[
-            (20.0, 0.0, [0.0, 0.0, 0.0]),
-            (22.0, 0.7, [-3.0, 2.0, 0.0]),
-            (18.0, -2.0, [1.0, -1.0, 0.0]),
+            (20.0, 0.0, V3::new(0.0, 0.0, 0.0)),
+            (22.0, 0.7, V3::new(-3.0, 2.0, 0.0)),
+            (18.0, -2.0, V3::new(1.0, -1.0, 0.0)),
         ] {
             let ft = full_trim(&af, &prop, &tab, vk, chi, wind).unwrap();
             assert!(ft.residual < 1e-10, "{}", ft.residual);
             let mut dx = [0.0; NS];
-            derivative(&af, &prop, &ft.x, &ft.act, wind, [0.0; 3], &mut dx);
+            derivative(&af, &prop, &ft.x, &ft.act, wind, V3::zeros(), &mut dx);
             let v = (dx[ix::PN].powi(2) + dx[ix::PE].powi(2)).sqrt();
             assert!((v - vk).abs() < 1e-9);
             assert!(dx[ix::PD].abs() < 1e-9);

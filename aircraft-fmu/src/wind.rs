@@ -146,10 +146,10 @@ impl MeanWind {
     pub fn ned(&self, h: f64) -> V3 {
         let u = self.speed(h);
         if u == 0.0 {
-            return [0.0; 3];
+            return V3::zeros();
         }
         let (s, c) = self.from.sin_cos();
-        [-u * c, -u * s, 0.0]
+        V3::new(-u * c, -u * s, 0.0)
     }
 }
 
@@ -334,7 +334,7 @@ impl Dryden {
             // The span-wise filters start at rest on the first sample (q_g = r_g = 0).
             d.w_f = d.gust[2];
             d.v_f = d.gust[1];
-            d.rates = [d.p_output(), 0.0, 0.0];
+            d.rates = V3::new(d.p_output(), 0.0, 0.0);
         }
         d
     }
@@ -353,17 +353,17 @@ impl Dryden {
 
     fn output(&self) -> V3 {
         let s = &self.scales;
-        [
+        V3::new(
             s.sigma_u * self.z_u,
             s.sigma_v * gm2_output(&self.z_v),
             s.sigma_w * gm2_output(&self.z_w),
-        ]
+        )
     }
 
     /// Advance by `dt` at airspeed `va` and height `h`; returns the new body-axis sample.
     pub fn step(&mut self, dt: f64, va: f64, h: f64) -> V3 {
         if self.intensity <= 0 {
-            return [0.0; 3];
+            return V3::zeros();
         }
         self.scales = low_altitude_scales_w20(self.scale_height(h), self.w20);
         self.advance(dt, va);
@@ -461,9 +461,9 @@ impl Gust {
     pub fn ned(&self, t: f64) -> V3 {
         let m = self.magnitude(t);
         if m == 0.0 {
-            return [0.0; 3];
+            return V3::zeros();
         }
-        [m * self.dir.cos(), m * self.dir.sin(), 0.0]
+        V3::new(m * self.dir.cos(), m * self.dir.sin(), 0.0)
     }
 }
 
@@ -697,7 +697,7 @@ mod tests {
         let (mut sum2, mut sumlag, mut cnt) = ([0.0f64; 3], [0.0f64; 3], [0usize; 3]);
         for k in 0..n {
             let g = d.advance(dt, va);
-            ring[k % (maxlag + 1)] = g;
+            ring[k % (maxlag + 1)] = g.into();
             for c in 0..3 {
                 sum2[c] += g[c] * g[c];
                 if k >= lags[c] {
@@ -809,7 +809,7 @@ mod tests {
         assert!(v[0].abs() < 1e-12 && (v[1] + 10.0).abs() < 1e-12 && v[2] == 0.0);
         let flat = MeanWind { shear: false, ..w };
         assert_eq!(flat.speed(0.5), 10.0);
-        assert_eq!(MeanWind::default().ned(5.0), [0.0; 3]);
+        assert_eq!(MeanWind::default().ned(5.0), V3::zeros());
     }
 
     #[test]
@@ -826,7 +826,7 @@ mod tests {
         let mut sum2 = [0.0f64; 3];
         for _ in 0..n {
             d.advance(dt, va);
-            for (acc, r) in sum2.iter_mut().zip(d.rates) {
+            for (acc, r) in sum2.iter_mut().zip(d.rates.iter()) {
                 *acc += r * r;
             }
         }
@@ -881,7 +881,7 @@ mod tests {
         );
         for _ in 0..100 {
             assert_eq!(off.advance(0.01, va), qr.advance(0.01, va));
-            assert_eq!(off.rates, [0.0; 3]);
+            assert_eq!(off.rates, V3::zeros());
         }
     }
 }
