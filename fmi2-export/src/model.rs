@@ -6,7 +6,8 @@ use serde::{Serialize, de::DeserializeOwned};
 /// Static facts about a model that end up in `modelDescription.xml`.
 #[derive(Debug, Clone, Copy)]
 pub struct ModelInfo {
-    /// `modelName` and `modelIdentifier` (a C identifier): the library is `binaries/linux64/<name>.so`.
+    /// `modelName` and `modelIdentifier` (a C identifier): the library is
+    /// `binaries/<platform>/<name>.<ext>` (`binaries/linux64/<name>.so` on Linux).
     pub name: &'static str,
     /// One sentence for the `description` attribute.
     pub description: &'static str,

@@ -3,7 +3,8 @@
 //! ```text
 //! <fmu-crate> xml                              print modelDescription.xml
 //! <fmu-crate> guid                             print the GUID
-//! <fmu-crate> package --lib L.so --out X.fmu   write the .fmu
+//! <fmu-crate> package --lib L.so --out X.fmu [--binaries DIR]
+//!                                              write the .fmu, adding DIR/binaries/<platform>/<model>.<ext>
 //! <fmu-crate> check FILE                       exit 1 if FILE differs from the generated description
 //! ```
 
@@ -14,7 +15,7 @@ use crate::model::Model;
 
 fn usage(name: &str) -> ! {
     eprintln!(
-        "usage: {name} xml | guid | package --lib <lib.so> --out <X.fmu> | check <modelDescription.xml>"
+        "usage: {name} xml | guid | package --lib <lib.so> --out <X.fmu> [--binaries <dir>] | check <modelDescription.xml>"
     );
     std::process::exit(2)
 }
@@ -51,18 +52,20 @@ pub fn main<M: Model>() {
         Some("package") => {
             let mut lib = None;
             let mut out = None;
+            let mut other = None;
             let mut it = args[2..].iter();
             while let Some(a) = it.next() {
                 match a.as_str() {
                     "--lib" => lib = it.next().map(PathBuf::from),
                     "--out" => out = it.next().map(PathBuf::from),
+                    "--binaries" => other = it.next().map(PathBuf::from),
                     _ => usage(&name),
                 }
             }
             let (Some(lib), Some(out)) = (lib, out) else {
                 usage(&name)
             };
-            if let Err(e) = crate::package::write_fmu::<M>(&lib, &out) {
+            if let Err(e) = crate::package::write_fmu::<M>(&lib, &out, other.as_deref()) {
                 eprintln!("{name}: {e}");
                 std::process::exit(1);
             }
