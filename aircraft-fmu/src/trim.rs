@@ -16,7 +16,9 @@
 
 use crate::dynamics::{Actuators, derivative};
 use crate::forces::{Surfaces, aero_forces_moments, air_data};
-use crate::kinematics::{NS, State, V3, attitude, ix, quat_from_euler, rot_body_to_ned, set_attitude};
+use crate::kinematics::{
+    NS, State, V3, attitude, ix, quat_from_euler, rot_body_to_ned, set_attitude,
+};
 use crate::params::Airframe;
 use crate::propulsion::Propulsion;
 use serde::{Deserialize, Serialize};
