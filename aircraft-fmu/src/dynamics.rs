@@ -90,7 +90,17 @@ pub fn derivative(
     let aero = AeroModel::new(af);
     let held = Held::new(&aero, prop, act);
     let wind = (wind_ned != V3::zeros()).then_some(wind_ned);
-    derivative_held(af, prop, &held, x, wind, turb_body, V3::zeros(), dx, &mut None);
+    derivative_held(
+        af,
+        prop,
+        &held,
+        x,
+        wind,
+        turb_body,
+        V3::zeros(),
+        dx,
+        &mut None,
+    );
 }
 
 /// [`derivative`] with the step's [`Held`] constants, for the RK4 stages (`wind_ned = None`: no wind;

@@ -4,6 +4,39 @@
 use super::*;
 
 /// Declare the variables (value references follow this order; `time` is 0).
+// Inputs the outputs of the law depend on at the same instant (direct feedthrough: the layer
+// re-evaluates the law on a read after a write, `Model::calculate`). The car's flow field moves the
+// airspeed, hence the air data, the trim and the thrust; the commands move the loops they feed.
+// `tests/feedthrough.rs` probes every input at five operating points and checks these lists both
+// ways: no output moves with an input it does not list, and every listed input is seen to act.
+const AIR_DATA: &[&str] = &["wind_car_x", "wind_car_y", "wind_car_z"];
+const THRUST: &[&str] = &[
+    "V_k_des",
+    "h_des",
+    "h_dot_des",
+    "wind_car_x",
+    "wind_car_y",
+    "wind_car_z",
+];
+/// The thrust at the ends of the speed-command range: not the speed command itself.
+const THRUST_BOUND: &[&str] = &[
+    "h_des",
+    "h_dot_des",
+    "wind_car_x",
+    "wind_car_y",
+    "wind_car_z",
+];
+const PITCH: &[&str] = &[
+    "V_k_des",
+    "h_des",
+    "h_dot_des",
+    "flare",
+    "wind_car_x",
+    "wind_car_y",
+    "wind_car_z",
+];
+const LATERAL_LAW: &[&str] = &["chi_des"];
+
 pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     // ---------------------------------------------------------------- inputs
     t.input(
@@ -183,10 +216,15 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         m.law.chi
     })
     .unit("rad");
-    t.output("V_a", "Airspeed", |m| m.law.meas.v_a).unit("m/s");
+    t.output("V_a", "Airspeed", |m| m.law.meas.v_a)
+        .unit("m/s")
+        .depends_on(AIR_DATA);
     t.output("alpha", "Angle of attack", |m| m.alpha())
-        .unit("rad");
-    t.output("beta", "Sideslip angle", |m| m.beta()).unit("rad");
+        .unit("rad")
+        .depends_on(AIR_DATA);
+    t.output("beta", "Sideslip angle", |m| m.beta())
+        .unit("rad")
+        .depends_on(AIR_DATA);
     t.output("phi", "Roll angle", |m| m.law.phi).unit("rad");
     t.output("theta", "Pitch angle", |m| m.law.meas.theta)
         .unit("rad");
@@ -204,38 +242,45 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     t.output("delta_e", "Elevator (positive trailing edge down)", |m| {
         m.law.act.surfaces.de
     })
-    .unit("rad");
+    .unit("rad")
+    .depends_on(PITCH);
     t.output("delta_a", "Aileron", |m| m.law.act.surfaces.da)
-        .unit("rad");
+        .unit("rad")
+        .depends_on(LATERAL_LAW);
     t.output("delta_r", "Rudder (yaw damper only; 0 by default)", |m| {
         m.law.act.surfaces.dr
     })
     .unit("rad");
     t.output("delta_t", "Throttle 0..1", |m| m.law.act.delta_t)
-        .unit("1");
+        .unit("1")
+        .depends_on(THRUST);
     t.output("T", "Thrust at the present throttle and airspeed", |m| {
         m.thrust()
     })
-    .unit("N");
+    .unit("N")
+    .depends_on(THRUST);
     t.output(
         "T_cmd",
         "Thrust commanded by TECS at the present state for the held V_k_des (effort of the energy \
         port)",
         |m| m.law.tecs.t_cmd,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(THRUST);
     t.output(
         "T_trim",
         "Thrust for level trim at the present airspeed",
         |m| m.law.meas.trim.thrust,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(AIR_DATA);
     t.output(
         "dT_cmd_dV",
         "Exact slope of T_cmd with respect to V_k_des at the present state (0 while a limit acts)",
         |m| m.law.tecs.dt_cmd_dv,
     )
-    .unit("N.s/m");
+    .unit("N.s/m")
+    .depends_on(&["V_k_des"]);
     t.output(
         "dT_cmd_dh",
         "Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)",
@@ -248,7 +293,8 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         clamp(T_line + dT_line_dV (V' - V_k_des), T_cmd_lo, T_cmd_hi) exactly",
         |m| m.effort_line().t_line,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(THRUST);
     t.output(
         "dT_line_dV",
         "Slope of T_line with respect to V_k_des",
@@ -261,14 +307,16 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         V_k_des)",
         |m| m.effort_line().t_cmd_lo,
     )
-    .unit("N");
+    .unit("N")
+        .depends_on(THRUST_BOUND);
     t.output(
         "T_cmd_hi",
         "Thrust command of the highest speed command at the present state (upper bound of T_cmd \
         over V_k_des)",
         |m| m.effort_line().t_cmd_hi,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(THRUST_BOUND);
     t.output(
         "dT_line_dh",
         "Slope of T_line with respect to h_des (0 while a height-rate limit acts)",
@@ -280,7 +328,8 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "Slope of T_cmd_lo with respect to h_des",
         |m| m.effort_line().dt_lo_dh,
     )
-    .unit("N/m");
+    .unit("N/m")
+    .depends_on(&["h_dot_des"]);
     t.output(
         "dT_cmd_hi_dh",
         "Slope of T_cmd_hi with respect to h_des",
@@ -298,7 +347,8 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "Slope of T_cmd_lo with respect to h_dot_des",
         |m| m.effort_line().dt_lo_dhdot,
     )
-    .unit("N.s/m");
+    .unit("N.s/m")
+    .depends_on(&["h_dot_des"]);
     t.output(
         "dT_cmd_hi_dhdot",
         "Slope of T_cmd_hi with respect to h_dot_des",
@@ -333,13 +383,15 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "Commanded lateral force m*a_lat (positive turns towards increasing course)",
         |m| m.law.lat.f_lat_cmd,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(LATERAL_LAW);
     t.output(
         "dF_lat_dchi",
         "Exact slope of F_lat_cmd with respect to chi_des (0 while the roll limit acts)",
         |m| m.law.lat.df_lat_dchi,
     )
-    .unit("N/rad");
+    .unit("N/rad")
+    .depends_on(LATERAL_LAW);
     t.output(
         "F_lat_cmd_applied",
         "Lateral force command used in the first internal step of the last communication step",
@@ -347,14 +399,16 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     )
     .unit("N");
     t.output("Omega", "Propeller speed", |m| m.omega())
-        .unit("rad/s");
+        .unit("rad/s")
+        .depends_on(THRUST);
     // ---------------------------------------------------------------- outputs: TECS
     t.output(
         "STE_dot_sp",
         "TECS specific total energy rate setpoint",
         |m| m.law.tecs.ste_dot_sp,
     )
-    .unit("m2/s3");
+    .unit("m2/s3")
+    .depends_on(&["V_k_des", "h_des", "h_dot_des"]);
     t.output(
         "STE_dot_est",
         "TECS specific total energy rate estimate (filtered)",
@@ -366,25 +420,31 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "TECS specific energy balance rate setpoint",
         |m| m.law.tecs.seb_dot_sp,
     )
-    .unit("m2/s3");
+    .unit("m2/s3")
+    .depends_on(&["V_k_des", "h_des", "h_dot_des", "flare"]);
     t.output(
         "SEB_dot_est",
         "TECS specific energy balance rate estimate",
         |m| m.law.tecs.seb_dot_est,
     )
-    .unit("m2/s3");
+    .unit("m2/s3")
+    .depends_on(&["flare"]);
     t.output("h_dot_sp", "TECS height-rate setpoint", |m| {
         m.law.tecs.h_dot_sp
     })
-    .unit("m/s");
+    .unit("m/s")
+    .depends_on(&["h_des", "h_dot_des"]);
     t.output("V_dot_sp", "TECS ground-speed-rate setpoint", |m| {
         m.law.tecs.v_dot_sp
     })
-    .unit("m/s2");
+    .unit("m/s2")
+    .depends_on(&["V_k_des"]);
     t.output("theta_sp", "TECS pitch setpoint", |m| m.law.tecs.theta_sp)
-        .unit("rad");
+        .unit("rad")
+        .depends_on(PITCH);
     t.output("phi_c", "Commanded roll angle", |m| m.law.lat.phi_c)
-        .unit("rad");
+        .unit("rad")
+        .depends_on(LATERAL_LAW);
     t.output("underspeed", "TECS under-speed ratio 0..1", |m| {
         m.law.tecs.underspeed
     })
@@ -455,13 +515,15 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "Steady wind plus gust along the runway (air velocity)",
         |m| m.law.wind_ned[0],
     )
-    .unit("m/s");
+    .unit("m/s")
+    .depends_on(&["wind_car_x"]);
     t.output(
         "wind_total_y",
         "Steady wind plus gust towards y (air velocity)",
         |m| m.law.wind_ned[1],
     )
-    .unit("m/s");
+    .unit("m/s")
+    .depends_on(&["wind_car_y"]);
 
     // ---------------------------------------------------------------- parameters: simulation
     t.parameter(

@@ -286,9 +286,9 @@ impl Channel {
 }
 
 impl Model for Channel {
-    // Outputs at t come from packets delivered by steps that ended at or before t: writing an input
-    // never changes an output of the same instant.
-    const DIRECT_FEEDTHROUGH: bool = false;
+    // No output declares a dependency (`ModelStructure/Outputs` says `dependencies=""`): outputs at
+    // t come from packets delivered by steps that ended at or before t, so writing an input never
+    // changes an output of the same instant.
     const INFO: ModelInfo = ModelInfo {
         name: "Channel",
         description: "One direction of a delayed, jittered, lossy radio link: timestamped packets of 16 \

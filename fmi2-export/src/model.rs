@@ -57,12 +57,6 @@ pub trait Model:
     /// Name, description and default experiment.
     const INFO: ModelInfo;
 
-    /// Whether any output depends directly on the inputs of the same instant. A model whose outputs
-    /// follow only from its state (a delay line, a plant integrated over the step) sets this to false,
-    /// and `ModelStructure/Outputs` then says `dependencies=""`, so that masters see no algebraic loop
-    /// through it.
-    const DIRECT_FEEDTHROUGH: bool = true;
-
     /// Declare every FMU variable once: name, causality, variability, unit, range, description, and
     /// how to read and write it (the start value is the default instance's). Value references follow
     /// declaration order (`time` is 0).
@@ -281,6 +275,11 @@ pub struct Var<M> {
     pub variability: Variability,
     pub initial: Option<Initial>,
     pub kind: Kind<M>,
+    /// For an output: the inputs it depends on directly, at the same instant (declared with
+    /// [`Var::depends_on`]; none by default: an output that follows only from the state and the
+    /// parameters). Written to `ModelStructure/Outputs` (FMI 2.0 section 2.2.8), so that masters see an
+    /// algebraic loop only where one exists.
+    pub dependencies: &'static [&'static str],
 }
 
 impl<M> Var<M> {
@@ -324,6 +323,19 @@ impl<M> Var<M> {
             Kind::Real { unit, .. } => *unit = u,
             _ => panic!("unit on non-Real variable {}", self.name),
         }
+        self
+    }
+
+    /// The inputs this output depends on directly (direct feedthrough: a change of one of them changes
+    /// the output at the same communication point, without a step). Every model crate's feedthrough
+    /// test probes each input and checks that the outputs it moves declare it.
+    pub fn depends_on(&mut self, inputs: &'static [&'static str]) -> &mut Self {
+        assert!(
+            self.causality == Causality::Output,
+            "depends_on on {}, which is not an output",
+            self.name
+        );
+        self.dependencies = inputs;
         self
     }
 
@@ -465,6 +477,7 @@ impl<M: 'static> VarTable<M> {
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
+            dependencies: &[],
             kind: T::kind(Box::new(get), Some(Box::new(set))),
         })
     }
@@ -487,6 +500,7 @@ impl<M: 'static> VarTable<M> {
             causality: Causality::Input,
             variability: T::VARIABILITY,
             initial: None,
+            dependencies: &[],
             kind: T::kind(Box::new(get), Some(Box::new(set))),
         })
     }
@@ -504,6 +518,7 @@ impl<M: 'static> VarTable<M> {
             causality: Causality::Output,
             variability: T::VARIABILITY,
             initial: Some(Initial::Calculated),
+            dependencies: &[],
             kind: T::kind(Box::new(get), None),
         })
     }

@@ -69,3 +69,154 @@ pub fn do_step<M: Model>(inst: &mut Instance<M>, t: f64, h: f64) {
         log_tail(inst)
     );
 }
+
+/// The direct feedthrough of an initialized instance at its present communication point, measured:
+/// for each input, the outputs whose value changes when that input alone is changed, read at the same
+/// instant without a step (FMI 2.0 section 2.2.8: `ModelStructure/Outputs` dependencies are the
+/// inputs an output depends on directly). A Real input is moved twice, by `max(1e-3 |u|, 1e-3)` (a
+/// smooth dependency) and by `max(0.25 |u|, 1)` (one that acts only past a limit, such as an exact
+/// slope that drops to zero while a clamp acts), each within its range; a Boolean is flipped and an
+/// Integer moved by one (within its range). The instance is restored from a snapshot after each
+/// probe, so the inputs are probed one at a time. Returns, per output name, the input names it was
+/// seen to depend on.
+pub fn measured_feedthrough<M: Model>(
+    inst: &mut Instance<M>,
+) -> std::collections::BTreeMap<&'static str, std::collections::BTreeSet<&'static str>> {
+    use crate::model::{Causality, Kind};
+    let meta = inst.meta().clone();
+    let vars = &meta.table.vars;
+    let outputs: Vec<usize> = (0..vars.len())
+        .filter(|&i| vars[i].causality == Causality::Output)
+        .collect();
+    let read = |inst: &Instance<M>| -> Vec<String> {
+        outputs
+            .iter()
+            .map(|&i| match &vars[i].kind {
+                Kind::Real { get, .. } => format!("{:e}", get(inst.model())),
+                Kind::Integer { get, .. } => get(inst.model()).to_string(),
+                Kind::Boolean { get, .. } => get(inst.model()).to_string(),
+                Kind::Str { get, .. } => get(inst.model()),
+            })
+            .collect()
+    };
+    let mut deps: std::collections::BTreeMap<_, std::collections::BTreeSet<_>> = outputs
+        .iter()
+        .map(|&i| (vars[i].name, Default::default()))
+        .collect();
+    let snap = inst.save_state();
+    // Outputs as the layer reports them: an fmi2GetReal (even of nothing) first recomputes what
+    // follows from inputs written since the last read.
+    let refresh =
+        |inst: &mut Instance<M>| assert_eq!(inst.get_values::<f64>(&[], &mut []), Status::Ok);
+    refresh(inst);
+    let base = read(inst);
+    for (i, v) in vars.iter().enumerate() {
+        if v.causality != Causality::Input {
+            continue;
+        }
+        let vr = [i as u32 + 1];
+        let probes: Vec<Box<dyn Fn(&mut Instance<M>) -> Status>> = match &v.kind {
+            Kind::Real { get, min, max, .. } => {
+                let u = get(inst.model());
+                let (lo, hi) = (
+                    min.unwrap_or(f64::NEG_INFINITY),
+                    max.unwrap_or(f64::INFINITY),
+                );
+                [(1e-3 * u.abs()).max(1e-3), (0.25 * u.abs()).max(1.0)]
+                    .into_iter()
+                    .map(|d| {
+                        let w = if u + d <= hi { u + d } else { (u - d).max(lo) };
+                        Box::new(move |inst: &mut Instance<M>| inst.set_real(&vr, &[w]))
+                            as Box<dyn Fn(&mut Instance<M>) -> Status>
+                    })
+                    .collect()
+            }
+            Kind::Boolean { get, .. } => {
+                let b = !get(inst.model());
+                vec![Box::new(move |inst: &mut Instance<M>| {
+                    inst.set_boolean(&vr, &[b])
+                })]
+            }
+            Kind::Integer { get, max, .. } => {
+                let k = get(inst.model());
+                let w = if max.is_none_or(|m| k < m) {
+                    k + 1
+                } else {
+                    k - 1
+                };
+                vec![Box::new(move |inst: &mut Instance<M>| {
+                    inst.set_integer(&vr, &[w])
+                })]
+            }
+            Kind::Str { .. } => continue,
+        };
+        for probe in probes {
+            let s = probe(inst);
+            assert_eq!(s, Status::Ok, "probe {}: {:?}", v.name, log_tail(inst));
+            refresh(inst);
+            let after = read(inst);
+            for (k, &j) in outputs.iter().enumerate() {
+                if after[k] != base[k] {
+                    deps.get_mut(vars[j].name).unwrap().insert(v.name);
+                }
+            }
+            assert_eq!(inst.restore_state(&snap), Status::Ok);
+        }
+    }
+    deps
+}
+
+/// The (output, input) pairs that [`measured_feedthrough`] sees at the instance's present point but
+/// the output does not declare ([`crate::Var::depends_on`]): each is a wrong model description, an
+/// algebraic loop a master would not know of.
+pub fn undeclared_feedthrough<M: Model>(
+    inst: &mut Instance<M>,
+) -> Vec<(&'static str, &'static str)> {
+    let meta = inst.meta().clone();
+    let mut bad = Vec::new();
+    for (out, ins) in measured_feedthrough(inst) {
+        let v = meta
+            .table
+            .vars
+            .iter()
+            .find(|v| v.name == out)
+            .expect("an output");
+        for i in ins {
+            if !v.dependencies.contains(&i) {
+                bad.push((out, i));
+            }
+        }
+    }
+    bad
+}
+
+/// The feedthrough check of every model crate: at each named operating point, no output moves with
+/// an input it does not declare ([`undeclared_feedthrough`]), and every declared dependency is seen
+/// to act at one of the points at least (a declared dependency that never acts would be a fictitious
+/// algebraic loop for the master). Panics with the offending pairs.
+pub fn assert_feedthrough_declared<M: Model>(points: Vec<(&str, Instance<M>)>) {
+    use std::collections::{BTreeMap, BTreeSet};
+    let meta = points.first().expect("an operating point").1.meta().clone();
+    let mut seen: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
+    for (what, mut inst) in points {
+        let bad = undeclared_feedthrough(&mut inst);
+        assert!(
+            bad.is_empty(),
+            "{what}: outputs move with inputs they do not declare: {bad:?}"
+        );
+        for (o, ins) in measured_feedthrough(&mut inst) {
+            seen.entry(o).or_default().extend(ins);
+        }
+    }
+    let fictitious: Vec<_> = meta
+        .table
+        .vars()
+        .iter()
+        .flat_map(|v| v.dependencies.iter().map(move |d| (v.name, *d)))
+        .filter(|(o, d)| !seen.get(o).is_some_and(|s| s.contains(d)))
+        .collect();
+    assert!(
+        fictitious.is_empty(),
+        "declared but never seen to act: {fictitious:?}"
+    );
+}

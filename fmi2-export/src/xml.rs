@@ -32,6 +32,21 @@ pub fn check_table<M>(t: &VarTable<M>) -> Result<(), String> {
             return Err(format!("variable {} has no description", v.name));
         }
         legal(v)?;
+        for d in v.dependencies {
+            let ok = t
+                .vars
+                .iter()
+                .any(|w| w.name == *d && w.causality == Causality::Input);
+            if !ok {
+                return Err(format!(
+                    "output {} depends on {d}, which is not an input",
+                    v.name
+                ));
+            }
+            if v.dependencies.iter().filter(|e| *e == d).count() > 1 {
+                return Err(format!("output {} lists the dependency {d} twice", v.name));
+            }
+        }
         if let Kind::Real {
             unit,
             start,
@@ -425,11 +440,17 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
     }
     x.close("ModelVariables");
 
-    // ModelStructure (section 2.2.8): every output, and as initial unknowns the outputs that are
-    // calculated or approx plus all calculated parameters. Outputs of a model without direct
-    // feedthrough depend on no input (`dependencies=""`); otherwise, and for the initial unknowns, the
-    // attribute is left out, which means "depends on all knowns" and is always true.
+    // ModelStructure (section 2.2.8): every output with the inputs it depends on directly
+    // (`Var::depends_on`; `dependencies=""` for one that follows from the state alone), and as initial
+    // unknowns the outputs that are calculated or approx plus all calculated parameters, their
+    // attribute left out ("depends on all knowns", always true).
     let index = |i: usize| (i + 2).to_string(); // 1-based, `time` is index 1
+    let index_of = |name: &str| {
+        t.vars
+            .iter()
+            .position(|v| v.name == name)
+            .expect("check_table: dependencies name inputs")
+    };
     x.open("ModelStructure", &[], false);
     let outputs: Vec<usize> = (0..t.vars.len())
         .filter(|&i| t.vars[i].causality == Causality::Output)
@@ -437,19 +458,19 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
     if !outputs.is_empty() {
         x.open("Outputs", &[], false);
         for &i in &outputs {
-            if M::DIRECT_FEEDTHROUGH {
-                x.open("Unknown", &[("index", index(i))], true);
-            } else {
-                x.open(
-                    "Unknown",
-                    &[
-                        ("index", index(i)),
-                        ("dependencies", String::new()),
-                        ("dependenciesKind", String::new()),
-                    ],
-                    true,
-                );
-            }
+            let mut deps: Vec<usize> = t.vars[i].dependencies.iter().map(|n| index_of(n)).collect();
+            deps.sort_unstable();
+            let list: Vec<String> = deps.iter().map(|&j| index(j)).collect();
+            let kinds = vec!["dependent"; list.len()];
+            x.open(
+                "Unknown",
+                &[
+                    ("index", index(i)),
+                    ("dependencies", list.join(" ")),
+                    ("dependenciesKind", kinds.join(" ")),
+                ],
+                true,
+            );
         }
         x.close("Outputs");
     }

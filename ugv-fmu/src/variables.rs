@@ -4,6 +4,11 @@
 use super::*;
 
 /// Declare the variables (value references follow this order; `time` is 0).
+// Outputs that follow from inputs at the same instant (direct feedthrough: `Model::calculate`
+// recomputes them on a read after a write): the aircraft relative to the platform, and the force
+// requests of the speed and course controllers. `tests/feedthrough.rs` checks the lists both ways.
+const RELATIVE_POSITION: &[&str] = &["x_a", "y_a"];
+
 pub(crate) fn declare(t: &mut VarTable<Ugv>) {
     use std::f64::consts::PI;
 
@@ -129,7 +134,8 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         ground side's TDPA effort",
         |m| m.out.f_est,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(&["V_k_des"]);
     t.output(
         "df_est_dV",
         "Exact slope of f_est with respect to V_k_des (m_g/tau_v): f_est(V') = f_est + df_est_dV \
@@ -150,7 +156,8 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         present state for the present chi_des",
         |m| m.out.f_lat_est,
     )
-    .unit("N");
+    .unit("N")
+    .depends_on(&["chi_des"]);
     t.output(
         "df_lat_dchi",
         "Exact slope of f_lat_est with respect to chi_des (m_g V_k K_chi)",
@@ -183,19 +190,22 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         "Aircraft height above the platform surface (h_a - h_platform)",
         |m| m.out.rel.h_rel,
     )
-    .unit("m");
+    .unit("m")
+    .depends_on(&["h_a"]);
     t.output(
         "dx",
         "Platform minus aircraft position along the platform (live)",
         |m| m.out.rel.dx,
     )
-    .unit("m");
+    .unit("m")
+    .depends_on(RELATIVE_POSITION);
     t.output(
         "dy",
         "Platform minus aircraft position across the platform, to its right (live)",
         |m| m.out.rel.dy,
     )
-    .unit("m");
+    .unit("m")
+    .depends_on(RELATIVE_POSITION);
     t.output(
         "wind_car_x",
         "The car's flow field at the aircraft (potential-flow displacement of car and platform), \
@@ -222,7 +232,8 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         it)",
         |m| m.p.footprint_distance(&m.out.rel),
     )
-    .unit("m");
+    .unit("m")
+    .depends_on(RELATIVE_POSITION);
     t.output(
         "touchdown",
         "The aircraft reached the platform surface from above inside the footprint (latched)",
