@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{ef96d8a2-c4e9-8839-91a7-49837662db67}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{c474daaf-3b0b-89b9-b08f-7af4a360a07c}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Ugv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -11,7 +11,7 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
-    <Unit name="N/(m/s)">
+    <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
     <Unit name="N/rad">
@@ -119,7 +119,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="df_est_dV" valueReference="20" description="Exact slope of f_est with respect to V_k_des (m_g/tau_v): f_est(V&apos;) = f_est + df_est_dV (V&apos; - V_k_des)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/(m/s)"/>
+      <Real unit="N.s/m"/>
     </ScalarVariable>
     <ScalarVariable name="f_est_applied" valueReference="21" description="Force request used at the first sub-step of the last doStep (after the inputs were written)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>

@@ -44,6 +44,13 @@ pub fn check_table<M>(t: &VarTable<M>) -> Result<(), String> {
             if unit.is_empty() {
                 return Err(format!("Real variable {} has no unit", v.name));
             }
+            if base_unit(unit).is_none() {
+                return Err(format!(
+                    "Real variable {} has unit {unit:?}, which has no SI base-unit definition \
+                     (add it to base_unit in fmi2-export/src/xml.rs, one spelling per unit)",
+                    v.name
+                ));
+            }
             for (what, x) in [("start", start), ("min", min), ("max", max)] {
                 if let Some(x) = x
                     && !x.is_finite()
@@ -149,7 +156,9 @@ fn num(x: f64) -> String {
     format!("{x}")
 }
 
-/// Base units (SI exponents) of the unit names used by this project's models.
+/// Base units (SI exponents) of the unit names used by this project's models: one name per unit
+/// (`N.s/m`, not also `N/(m/s)` or `kg/s`), so that a unit is spelled the same in every model
+/// description and a connection's two ends can be compared by name too.
 fn base_unit(name: &str) -> Option<Vec<(&'static str, i32)>> {
     let u = match name {
         "1" => vec![],
@@ -163,29 +172,24 @@ fn base_unit(name: &str) -> Option<Vec<(&'static str, i32)>> {
         "rad/s2" => vec![("rad", 1), ("s", -2)],
         "1/s" => vec![("s", -1)],
         "1/s2" => vec![("s", -2)],
-        "Hz" => vec![("s", -1)],
         "N" => vec![("kg", 1), ("m", 1), ("s", -2)],
-        "N.m" => vec![("kg", 1), ("m", 2), ("s", -2)],
-        "N/(m/s)" | "N.s/m" | "kg/s" => vec![("kg", 1), ("s", -1)],
+        "N.s/m" => vec![("kg", 1), ("s", -1)],
         "N/m" => vec![("kg", 1), ("s", -2)],
         "N/rad" => vec![("kg", 1), ("m", 1), ("s", -2), ("rad", -1)],
         "J" => vec![("kg", 1), ("m", 2), ("s", -2)],
+        "J/kg" => vec![("m", 2), ("s", -2)],
         "W" => vec![("kg", 1), ("m", 2), ("s", -3)],
         "m2" => vec![("m", 2)],
         "kg.m2" => vec![("kg", 1), ("m", 2)],
         "kg/m3" => vec![("kg", 1), ("m", -3)],
-        "m2/s2" => vec![("m", 2), ("s", -2)],
         "m2/s3" => vec![("m", 2), ("s", -3)],
         "V" => vec![("kg", 1), ("m", 2), ("s", -3), ("A", -1)],
         "A" => vec![("A", 1)],
         "Ohm" => vec![("kg", 1), ("m", 2), ("s", -3), ("A", -2)],
         "s/m" => vec![("m", -1), ("s", 1)],
-        "m/(m/s)" => vec![("s", 1)],
-        "(m/s)/m" => vec![("s", -1)],
-        "s2/m2" | "1/(m/s)^2" => vec![("m", -2), ("s", 2)],
+        "s2/m2" => vec![("m", -2), ("s", 2)],
         "1/N2" => vec![("kg", -2), ("m", -2), ("s", 4)],
         "(m/s)/N" => vec![("kg", -1), ("s", 1)],
-        "m/s/N" => vec![("kg", -1), ("s", 1)],
         _ => return None,
     };
     Some(u)
@@ -486,6 +490,29 @@ mod tests {
         assert_ne!(a, guid_of("abd"));
         assert_eq!(a.len(), 38);
         assert!(a.starts_with('{') && a.ends_with('}'));
+    }
+
+    #[derive(Default)]
+    struct Probe {
+        y: f64,
+    }
+
+    fn table_with_unit(unit: &'static str) -> VarTable<Probe> {
+        let mut t = VarTable::<Probe>::default();
+        t.output("y", "A probe", |m: &Probe| m.y).unit(unit);
+        t
+    }
+
+    #[test]
+    fn a_unit_needs_its_one_base_unit_definition() {
+        assert_eq!(check_table(&table_with_unit("N.s/m")), Ok(()));
+        // Another spelling of N.s/m is refused: one name per unit.
+        let e = check_table(&table_with_unit("N/(m/s)")).unwrap_err();
+        assert!(
+            e.contains("y has unit \"N/(m/s)\", which has no SI base-unit definition"),
+            "{e}"
+        );
+        assert_eq!(base_unit("J/kg"), Some(vec![("m", 2), ("s", -2)]));
     }
 
     #[test]

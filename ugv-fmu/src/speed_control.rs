@@ -98,7 +98,7 @@ impl SpeedController {
     }
 
     /// Exact slope of [`request`](Self::request) with respect to the command: m_g K_pv b_v = m_g / tau_v,
-    /// N/(m/s). Independent of the state, so the affine prediction is exact.
+    /// N.s/m. Independent of the state, so the affine prediction is exact.
     pub fn slope(p: &Params) -> f64 {
         let g = Gains::from_params(p);
         p.m_g * g.k_pv * g.b_v

@@ -136,7 +136,7 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         (V' - V_k_des)",
         |m| m.out.df_est_dv,
     )
-    .unit("N/(m/s)");
+    .unit("N.s/m");
     t.output(
         "f_est_applied",
         "Force request used at the first sub-step of the last doStep (after the inputs were \

@@ -25,7 +25,7 @@ fn speed_slope_matches_finite_differences_of_the_fmu() {
     let slope = inst.get("df_est_dV");
     assert!(
         (slope - 1650.0 / 2.0).abs() < 1e-9,
-        "m_g / tau_v = 825 N/(m/s), got {slope}"
+        "m_g / tau_v = 825 N.s/m, got {slope}"
     );
     let snap = inst.save_state();
     let applied = |inst: &mut fmi2_export::Instance<ugv_fmu::Ugv>, v: f64| -> f64 {
