@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Channel" guid="{d90b58a0-bd66-8823-8aa6-75a25e0b1f04}" description="One direction of a delayed, jittered, lossy radio link: timestamped packets of 16 lanes, newest-by-send-time hold, age for extrapolation" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Channel" guid="{5bdebe99-b83e-84b1-8d5a-a6151d6dac5c}" description="One direction of a delayed, jittered, lossy radio link: timestamped packets of 16 lanes, newest-by-send-time hold, age for extrapolation" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Channel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -67,11 +67,11 @@
     <ScalarVariable name="in_f_lat" valueReference="11" description="Sender side: lateral TDPA effort (sampled into each packet)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="in_aux1" valueReference="12" description="Sender side: spare lane 1 (sampled into each packet)" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="in_aux1" valueReference="12" description="Sender side: 2-D TDPA effort x (sampled into each packet)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="in_aux2" valueReference="13" description="Sender side: spare lane 2 (sampled into each packet)" causality="input" variability="continuous">
-      <Real unit="1" start="0"/>
+    <ScalarVariable name="in_aux2" valueReference="13" description="Sender side: 2-D TDPA effort y (sampled into each packet)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="in_aux3" valueReference="14" description="Sender side: spare lane 3 (sampled into each packet)" causality="input" variability="continuous">
       <Real unit="1" start="0"/>
@@ -115,11 +115,11 @@
     <ScalarVariable name="out_f_lat" valueReference="27" description="Receiver side: lateral TDPA effort of the held packet" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="out_aux1" valueReference="28" description="Receiver side: spare lane 1 of the held packet" causality="output" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="out_aux1" valueReference="28" description="Receiver side: 2-D TDPA effort x of the held packet" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="out_aux2" valueReference="29" description="Receiver side: spare lane 2 of the held packet" causality="output" variability="discrete" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="out_aux2" valueReference="29" description="Receiver side: 2-D TDPA effort y of the held packet" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="out_aux3" valueReference="30" description="Receiver side: spare lane 3 of the held packet" causality="output" variability="discrete" initial="calculated">
       <Real unit="1"/>

@@ -35,8 +35,8 @@ macro_rules! lane {
 /// `V` the delayed ground speed of eqs. 18 and 19, `f` and `e_in` the TDPA effort and the cumulative
 /// input energy that must cross the channel (eqs. 8, 9, 12, 13; `docs/tdpa-design.md` pitfall c), `epoch`
 /// the coordinated energy-account reset counter (`docs/tdpa-reduced-study.md`, finding 6), `f_lat` the
-/// lateral effort of the 2-D port (finding 5); `aux1..aux5` are spare (e.g. an effort slope,
-/// finding 3).
+/// lateral effort of the 2-D port (finding 5); `aux1`, `aux2` the 2-D port's effort vector (the
+/// TDPA's `fx_pred`, `fy_pred`, N); `aux3..aux5` are spare (e.g. an effort slope, finding 3).
 pub const LANES: [Lane; N_LANES] = [
     lane!("x", "m", "position x"),
     lane!("y", "m", "position y"),
@@ -49,8 +49,8 @@ pub const LANES: [Lane; N_LANES] = [
     lane!("e_in", "J", "TDPA cumulative input energy E_in"),
     lane!("epoch", "1", "energy-account epoch counter"),
     lane!("f_lat", "N", "lateral TDPA effort"),
-    lane!("aux1", "1", "spare lane 1"),
-    lane!("aux2", "1", "spare lane 2"),
+    lane!("aux1", "N", "2-D TDPA effort x"),
+    lane!("aux2", "N", "2-D TDPA effort y"),
     lane!("aux3", "1", "spare lane 3"),
     lane!("aux4", "1", "spare lane 4"),
     lane!("aux5", "1", "spare lane 5"),

@@ -14,8 +14,8 @@ use fmi2_export::{Instance, Sink, Status};
 use super::reduced::{Config, Link, Packet};
 use channel_fmu::Channel;
 
-/// Lanes in packet order: in_<lane> / out_<lane>. The 2-D effort vector and the harness's own E_in
-/// recomputation ride in the spare lanes (as `fx`, `fy` do in the landing system).
+/// Lanes in packet order: in_<lane> / out_<lane>. The 2-D effort vector rides in `aux1`, `aux2` (as
+/// `fx`, `fy` do in the landing system), the harness's own E_in recomputation in the spare `aux3`.
 const LANES: [&str; 12] = [
     "x", "y", "vx", "vy", "V", "f", "f_lat", "e_in", "epoch", "aux1", "aux2", "aux3",
 ];
