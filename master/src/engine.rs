@@ -36,7 +36,7 @@ use crate::error::{Error, Result};
 use crate::instances::{Instances, Phase};
 use crate::manipulator::{Manipulator, ScenarioManipulator};
 use crate::observer::{Domain, Flow, Observer, Recorder, StopConditions};
-use crate::options;
+use crate::options::{self, OrderSource};
 use crate::order::Order;
 use crate::record::Series;
 use crate::scenario::Scenario;
@@ -55,6 +55,7 @@ pub struct Simulation<'a> {
     params: Vec<Assignment>,
     x: Instances<'a>,
     algorithm: Box<dyn CoSimAlgorithm>,
+    order_source: OrderSource,
     manipulators: Vec<Box<dyn Manipulator + 'a>>,
     stops: StopConditions,
     domain: Vec<Domain<'a>>,
@@ -91,7 +92,7 @@ impl<'a> Simulation<'a> {
             None => None,
         };
         let record = options::recorded_variables(sys, &opts)?;
-        let gs = options::gauss_seidel_order(sys, &opts)?;
+        let (gs, order_source) = options::gauss_seidel_order(sys, &opts)?;
 
         let mut x = Instances::new(sys, grid);
         let mut manipulators: Vec<Box<dyn Manipulator + 'a>> = Vec::new();
@@ -104,6 +105,7 @@ impl<'a> Simulation<'a> {
             params,
             x,
             algorithm: opts.algorithm.build(gs),
+            order_source,
             manipulators,
             stops: StopConditions::new(sys, conditions, opts.verbose),
             domain: Vec::new(),
@@ -133,6 +135,7 @@ impl<'a> Simulation<'a> {
             ));
         }
         self.algorithm = a;
+        self.order_source = OrderSource::Algorithm;
         Ok(())
     }
 
@@ -168,6 +171,11 @@ impl<'a> Simulation<'a> {
 
     pub fn gauss_seidel_order(&self) -> &Order {
         self.algorithm.gauss_seidel_order()
+    }
+
+    /// Where the Gauss-Seidel order comes from (`--order`, the SSD's annotation, the connections).
+    pub fn order_source(&self) -> OrderSource {
+        self.order_source
     }
 
     /// Instance names in the order they step.
@@ -379,6 +387,14 @@ impl<'a> Simulation<'a> {
         let mut summary = Summary {
             system: self.sys.path.display().to_string(),
             algorithm: self.algorithm.name().to_string(),
+            order: self
+                .algorithm
+                .gauss_seidel_order()
+                .order
+                .iter()
+                .map(|&c| self.sys.components[c].name.clone())
+                .collect(),
+            order_source: self.order_source,
             start_time: g.t0,
             stop_time: g.t_end,
             step_size: g.h,

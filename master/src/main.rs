@@ -22,9 +22,11 @@ FLAGS:
     --step-size H           communication step, s (default: the SSD's osp:FixedStepAlgorithm
                             baseStepSize, else the smallest FMU DefaultExperiment stepSize,
                             else 0.01)
-    --algorithm A           gauss-seidel (default; order derived from the connections) or jacobi
-    --order a,b,c           explicit Gauss-Seidel stepping order (every instance once)
-                            (every connection lagged one step, like libcosim and FMPy)
+    --algorithm A           gauss-seidel (default) or jacobi (every connection lagged one step,
+                            like libcosim and FMPy)
+    --order a,b,c           Gauss-Seidel stepping order, every instance once. Default: the SSD's
+                            stepping-order annotation (org.uav-ugv-landing.stepping-order), else
+                            derived from the connections. The summary says which order ran
     --ssv FILE              apply a parameter set (.ssv, names instance.variable) after the SSD's
                             parameter bindings; repeatable, later files win
     --set INST.VAR=VALUE    set a start value, applied last; repeatable. Real, Integer,

@@ -60,8 +60,8 @@ pub struct Options {
     /// DefaultExperiment stepSize of the FMUs, else 0.01 s.
     pub step_size: Option<f64>,
     pub algorithm: Algorithm,
-    /// Explicit Gauss-Seidel stepping order (every instance once); default: derived from the
-    /// connections (see `order.rs`).
+    /// Explicit Gauss-Seidel stepping order (every instance once); default: the SSD's
+    /// stepping-order annotation, else derived from the connections (see `order.rs`).
     pub order: Option<Vec<String>>,
     /// Further parameter sets, names `instance.variable`, applied after the SSD's bindings.
     pub ssv_files: Vec<PathBuf>,
@@ -184,41 +184,61 @@ pub(crate) fn recorded_variables(sys: &System, opts: &Options) -> Result<Vec<Var
     Ok(record_vars)
 }
 
-/// The Gauss-Seidel order: `--order` (every instance once), else derived from the connections.
-pub(crate) fn gauss_seidel_order(sys: &System, opts: &Options) -> Result<Order> {
+/// Where the Gauss-Seidel order of a run comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OrderSource {
+    /// `--order` ([`Options::order`]).
+    Flag,
+    /// The SSD's stepping-order annotation ([`crate::ssp::STEPPING_ORDER_ANNOTATION`]).
+    Annotation,
+    /// Derived from the connections ([`crate::order::gauss_seidel`]).
+    Connections,
+    /// The algorithm given to [`crate::Simulation::set_algorithm`].
+    Algorithm,
+}
+
+impl OrderSource {
+    /// Its name in `--summary-json`: `flag`, `ssd-annotation`, `connections`, `algorithm`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            OrderSource::Flag => "flag",
+            OrderSource::Annotation => "ssd-annotation",
+            OrderSource::Connections => "connections",
+            OrderSource::Algorithm => "algorithm",
+        }
+    }
+
+    /// For the printed summary.
+    pub fn describe(self) -> &'static str {
+        match self {
+            OrderSource::Flag => "--order",
+            OrderSource::Annotation => "the SSD's stepping-order annotation",
+            OrderSource::Connections => "derived from the connections",
+            OrderSource::Algorithm => "the algorithm given to the simulation",
+        }
+    }
+}
+
+/// The Gauss-Seidel order: `--order` (every instance once), else the SSD's stepping-order
+/// annotation, else derived from the connections.
+pub(crate) fn gauss_seidel_order(sys: &System, opts: &Options) -> Result<(Order, OrderSource)> {
     let n = sys.components.len();
     let edges: Vec<(usize, usize)> = sys
         .connections
         .iter()
         .map(|c| (c.from.comp, c.to.comp))
         .collect();
-    Ok(match &opts.order {
-        None => order::gauss_seidel(n, &edges),
-        Some(names) => {
-            let mut idx = Vec::with_capacity(names.len());
-            for name in names {
-                let i = sys.component_index(name).ok_or_else(|| {
-                    Error::usage(format!(
-                        "--order: unknown instance {name:?}; the system has {}",
-                        sys.components
-                            .iter()
-                            .map(|c| c.name.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ))
-                })?;
-                if idx.contains(&i) {
-                    return Err(Error::usage(format!("--order: {name:?} is listed twice")));
-                }
-                idx.push(i);
-            }
-            if idx.len() != n {
-                return Err(Error::usage(format!(
-                    "--order must list every one of the {n} instances exactly once ({} given)",
-                    idx.len()
-                )));
-            }
-            order::with_order(idx, &edges)
+    Ok(match (&opts.order, &sys.stepping_order) {
+        (Some(names), _) => {
+            let idx = sys
+                .instance_order(names)
+                .map_err(|e| Error::usage(format!("--order: {e}")))?;
+            (order::with_order(idx, &edges), OrderSource::Flag)
         }
+        (None, Some(idx)) => (
+            order::with_order(idx.clone(), &edges),
+            OrderSource::Annotation,
+        ),
+        (None, None) => (order::gauss_seidel(n, &edges), OrderSource::Connections),
     })
 }

@@ -5,8 +5,9 @@
 //! Supported: one `ssd:System` of `ssd:Component`s (FMUs), their `ssd:Connectors`, component-to-
 //! component `ssd:Connection`s with an optional `ssc:LinearTransformation`, `ssd:ParameterBindings`
 //! on components and on the system (inline `ssv:ParameterSet` or `source="x.ssv"`, optional
-//! `prefix`), `ssd:DefaultExperiment` and the libcosim annotation `osp:FixedStepAlgorithm
-//! baseStepSize`. Everything else that changes the meaning of a system (nested systems, signal
+//! `prefix`), `ssd:DefaultExperiment`, the libcosim annotation `osp:FixedStepAlgorithm
+//! baseStepSize` and this project's annotation of the system's recommended stepping order
+//! ([`STEPPING_ORDER_ANNOTATION`]). Everything else that changes the meaning of a system (nested systems, signal
 //! dictionaries, parameter mappings, other transformations, connections to system connectors) is
 //! refused with an error that names it, rather than silently ignored.
 
@@ -16,6 +17,21 @@ use crate::xml::{self, Element};
 
 /// The libcosim annotation type of `osp:FixedStepAlgorithm` and `osp:StepSizeHint`.
 pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
+/// The annotation type of the recommended Gauss-Seidel stepping order of a system: an
+/// `ssc:Annotation` of the `ssd:System` (after its `ssd:Connections`) holding one element
+/// `SteppingOrder` of namespace [`STEPPING_ORDER_NS`] whose attribute `order` lists every instance
+/// once, comma-separated, as `--order` does:
+///
+/// ```xml
+/// <ssd:Annotations>
+///   <ssc:Annotation type="org.uav-ugv-landing.stepping-order">
+///     <ul:SteppingOrder xmlns:ul="urn:uav-ugv-landing:ssp" order="a,b,c"/>
+///   </ssc:Annotation>
+/// </ssd:Annotations>
+/// ```
+pub const STEPPING_ORDER_ANNOTATION: &str = "org.uav-ugv-landing.stepping-order";
+/// The namespace of the `SteppingOrder` element (matched by local name, like every SSP element).
+pub const STEPPING_ORDER_NS: &str = "urn:uav-ugv-landing:ssp";
 /// The only component type the master runs.
 pub const FMU_TYPE: &str = "application/x-fmu-sharedlibrary";
 /// The only parameter binding type.
@@ -36,6 +52,16 @@ pub struct Ssd {
     pub stop_time: Option<f64>,
     /// `osp:FixedStepAlgorithm baseStepSize` (libcosim annotation), s.
     pub base_step_size: Option<f64>,
+    /// The recommended stepping order ([`STEPPING_ORDER_ANNOTATION`]), instance names as written.
+    pub stepping_order: Option<SteppingOrder>,
+}
+
+/// The system's stepping-order annotation: the names as written (checked against the components by
+/// [`crate::system`]) and the line of its `ssc:Annotation`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteppingOrder {
+    pub names: Vec<String>,
+    pub line: usize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -154,6 +180,7 @@ pub fn parse_ssd(text: &str, file: &str) -> Result<Ssd> {
         let el = system.child("SignalDictionaries").unwrap_or(system);
         return Err(unsupported(file, el, "signal dictionaries"));
     }
+    let stepping_order = parse_stepping_order(system, file)?;
 
     let (mut start_time, mut stop_time, mut base_step_size) = (None, None, None);
     if let Some(de) = root.child("DefaultExperiment") {
@@ -175,7 +202,54 @@ pub fn parse_ssd(text: &str, file: &str) -> Result<Ssd> {
         start_time,
         stop_time,
         base_step_size,
+        stepping_order,
     })
+}
+
+/// The system's [`STEPPING_ORDER_ANNOTATION`], if any: one per system, one `SteppingOrder` element
+/// with a non-empty `order`.
+fn parse_stepping_order(system: &Element, file: &str) -> Result<Option<SteppingOrder>> {
+    let mut found: Option<SteppingOrder> = None;
+    let annotations = system
+        .children_named("Annotations")
+        .flat_map(|a| a.children_named("Annotation"))
+        .filter(|a| a.attr("type") == Some(STEPPING_ORDER_ANNOTATION));
+    for a in annotations {
+        let what = format!(
+            "{file} line {}: stepping-order annotation ({STEPPING_ORDER_ANNOTATION})",
+            a.line
+        );
+        if let Some(first) = &found {
+            return Err(Error::system(format!(
+                "{what}: the system already has one (line {}); give one stepping order",
+                first.line
+            )));
+        }
+        let el = match a.children.as_slice() {
+            [el] if el.local == "SteppingOrder" => el,
+            _ => {
+                return Err(Error::system(format!(
+                    "{what}: expected one <SteppingOrder order=\"a,b,...\"/> element \
+                     (namespace {STEPPING_ORDER_NS})"
+                )));
+            }
+        };
+        let order = el.attr("order").ok_or_else(|| {
+            Error::system(format!("{what}: <{}> has no attribute 'order'", el.name))
+        })?;
+        let names: Vec<String> = order.split(',').map(|s| s.trim().to_string()).collect();
+        if names.iter().any(String::is_empty) {
+            return Err(Error::system(format!(
+                "{what}: order=\"{order}\" has an empty instance name; list the instances \
+                 separated by commas"
+            )));
+        }
+        found = Some(SteppingOrder {
+            names,
+            line: a.line,
+        });
+    }
+    Ok(found)
 }
 
 /// `ssd:Annotations/ssc:Annotation type="com.opensimulationplatform"` children of an element.
@@ -452,6 +526,27 @@ mod tests {
         assert_eq!(s.start_time, Some(1.0));
         assert_eq!(s.stop_time, Some(5.0));
         assert_eq!(s.base_step_size, Some(0.02));
+    }
+
+    #[test]
+    fn parses_the_stepping_order_annotation() {
+        assert_eq!(parse_ssd(SSD, "S.ssd").unwrap().stepping_order, None);
+        let text = SSD.replace(
+            "    </ssd:Connections>\n",
+            "    </ssd:Connections>\n    <ssd:Annotations>\n      \
+             <ssc:Annotation type=\"org.example.other\"><p:X xmlns:p=\"urn:x\"/></ssc:Annotation>\n      \
+             <ssc:Annotation type=\"org.uav-ugv-landing.stepping-order\">\n        \
+             <ul:SteppingOrder xmlns:ul=\"urn:uav-ugv-landing:ssp\" order=\" b , a\"/>\n      \
+             </ssc:Annotation>\n    </ssd:Annotations>\n",
+        );
+        let s = parse_ssd(&text, "S.ssd").unwrap();
+        assert_eq!(
+            s.stepping_order,
+            Some(SteppingOrder {
+                names: vec!["b".into(), "a".into()],
+                line: 39,
+            })
+        );
     }
 
     #[test]

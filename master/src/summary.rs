@@ -5,6 +5,7 @@ use std::fmt;
 use std::path::PathBuf;
 
 use crate::domain::DomainReport;
+use crate::options::OrderSource;
 
 /// Why the run ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,6 +29,10 @@ pub struct Summary {
     pub system: String,
     /// The algorithm's name (`gauss-seidel`, `jacobi`).
     pub algorithm: String,
+    /// The Gauss-Seidel order, instance names (Jacobi uses it for the initial propagation only).
+    pub order: Vec<String>,
+    /// Where the order comes from.
+    pub order_source: OrderSource,
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
@@ -98,6 +103,8 @@ impl Summary {
         serde_json::json!({
             "system": self.system,
             "algorithm": self.algorithm,
+            "order": self.order,
+            "order_source": self.order_source.as_str(),
             "start_time": num(self.start_time),
             "stop_time": num(self.stop_time),
             "step_size": num(self.step_size),
@@ -132,6 +139,17 @@ impl fmt::Display for Summary {
             fmt_g(self.step_size),
             fmt_g(self.start_time),
             fmt_g(self.stop_time)
+        )?;
+        writeln!(
+            f,
+            "order             {} ({}{})",
+            self.order.join(" -> "),
+            self.order_source.describe(),
+            if self.algorithm == "jacobi" {
+                "; Jacobi uses it for the initial propagation only"
+            } else {
+                ""
+            }
         )?;
         match self.stop_reason {
             StopReason::StopTime => writeln!(

@@ -160,6 +160,10 @@ pub struct System {
     pub stop_time: Option<f64>,
     /// libcosim `osp:FixedStepAlgorithm baseStepSize`, s.
     pub base_step_size: Option<f64>,
+    /// The SSD's recommended Gauss-Seidel stepping order (annotation
+    /// [`ssp::STEPPING_ORDER_ANNOTATION`]): component indices, every component once. The default of
+    /// a run without `--order`.
+    pub stepping_order: Option<Vec<usize>>,
     /// Things that do not stop the run but that the user should know (printed by the CLI).
     pub warnings: Vec<String>,
 }
@@ -330,8 +334,19 @@ impl System {
             start_time: ssd.start_time,
             stop_time: ssd.stop_time,
             base_step_size: ssd.base_step_size,
+            stepping_order: None,
             warnings,
         };
+        if let Some(so) = &ssd.stepping_order {
+            let order = sys.instance_order(&so.names).map_err(|e| {
+                Error::system(format!(
+                    "{ssd_label} line {}: stepping-order annotation ({}): {e}",
+                    so.line,
+                    ssp::STEPPING_ORDER_ANNOTATION
+                ))
+            })?;
+            sys.stepping_order = Some(order);
+        }
 
         // Declared connectors must exist in the FMU and agree with it.
         for (ci, c) in ssd.components.iter().enumerate() {
@@ -569,6 +584,45 @@ impl System {
             value,
             origin,
         })
+    }
+
+    /// A stepping order given by instance names (`--order`, the SSD's annotation): the component
+    /// indices, or what is wrong (an unknown name, a name given twice, an instance left out).
+    pub fn instance_order(&self, names: &[String]) -> std::result::Result<Vec<usize>, String> {
+        let all = || {
+            self.components
+                .iter()
+                .map(|c| c.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let mut idx = Vec::with_capacity(names.len());
+        for name in names {
+            let i = self.component_index(name).ok_or_else(|| {
+                format!(
+                    "unknown instance '{name}'{} (instances: {})",
+                    suggestion(name, self.components.iter().map(|c| c.name.as_str())),
+                    all()
+                )
+            })?;
+            if idx.contains(&i) {
+                return Err(format!("instance '{name}' is listed twice"));
+            }
+            idx.push(i);
+        }
+        if idx.len() != self.components.len() {
+            let missing: Vec<&str> = (0..self.components.len())
+                .filter(|i| !idx.contains(i))
+                .map(|i| self.components[i].name.as_str())
+                .collect();
+            return Err(format!(
+                "{} of the {} instances listed, missing: {}; list every instance exactly once",
+                idx.len(),
+                self.components.len(),
+                missing.join(", ")
+            ));
+        }
+        Ok(idx)
     }
 
     pub fn component_index(&self, name: &str) -> Option<usize> {

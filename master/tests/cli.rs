@@ -28,6 +28,7 @@ fn help_and_usage_errors() {
         "--start-time",
         "--output-file",
         "--algorithm",
+        "--order",
         "--ssv",
         "--set",
         "--stop-when",
@@ -39,6 +40,17 @@ fn help_and_usage_errors() {
     ] {
         assert!(help.contains(flag), "{flag}");
     }
+    // The Jacobi note is under --algorithm; --order names its default.
+    let alg = help.find("--algorithm A").unwrap();
+    let order = help.find("--order a,b,c").unwrap();
+    assert!(
+        help[alg..order].contains("every connection lagged one step"),
+        "{help}"
+    );
+    assert!(
+        help[order..].contains("stepping-order annotation (org.uav-ugv-landing.stepping-order)"),
+        "{help}"
+    );
     let o = cli(&[]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("no SYSTEM given"));
@@ -186,5 +198,109 @@ fn an_fmu_error_during_the_run_reports_the_rows_kept() {
     assert_eq!(
         std::fs::read_to_string(&csv).unwrap().lines().count(),
         1 + 102
+    );
+}
+
+/// `landing-master fmus/Landing.ssp` without `--order` steps in the order of the SSD's annotation,
+/// says so in its summary, and runs bitwise as with that order given as `--order`; the order
+/// derived from the connections is another one and gives another run.
+#[test]
+fn the_landing_system_steps_in_its_annotated_order_by_default() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let ssp = root.join("fmus/Landing.ssp");
+    assert!(
+        ssp.is_file(),
+        "{} is missing: run scripts/package",
+        ssp.display()
+    );
+    let ssd_file = root.join("fmus/landing/SystemStructure.ssd");
+    let ssd = landing_master::ssp::parse_ssd(
+        &std::fs::read_to_string(&ssd_file).unwrap(),
+        "SystemStructure.ssd",
+    )
+    .unwrap();
+    let want = ssd
+        .stepping_order
+        .expect("fmus/landing/SystemStructure.ssd carries a stepping-order annotation")
+        .names;
+    let out = scratch("cli_landing_order");
+    let run = |name: &str, extra: &[&str]| {
+        let csv = out.join(format!("{name}.csv"));
+        let json = out.join(format!("{name}.json"));
+        let mut args = vec![
+            ssp.to_str().unwrap().to_string(),
+            "--stop-time".into(),
+            "3".into(),
+            "--output-file".into(),
+            csv.to_str().unwrap().into(),
+            "--summary-json".into(),
+            json.to_str().unwrap().into(),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = cli(&a);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        (text(&o.stdout), v, std::fs::read(&csv).unwrap())
+    };
+    let (stdout, v, default_csv) = run("default", &[]);
+    assert_eq!(v["order"], serde_json::json!(want));
+    assert_eq!(v["order_source"], "ssd-annotation");
+    let line = format!(
+        "order             {} (the SSD's stepping-order annotation)\n",
+        want.join(" -> ")
+    );
+    assert!(stdout.contains(&line), "{stdout}");
+    let (_, v, flag_csv) = run("flag", &["--order", &want.join(",")]);
+    assert_eq!(v["order_source"], "flag");
+    assert!(
+        default_csv == flag_csv,
+        "the default run differs from --order"
+    );
+    // Not vacuous: the connections give another order, and another run.
+    let sys = landing_master::System::load(&ssp).unwrap();
+    let edges: Vec<(usize, usize)> = sys
+        .connections
+        .iter()
+        .map(|c| (c.from.comp, c.to.comp))
+        .collect();
+    let derived: Vec<String> = landing_master::order::gauss_seidel(sys.components.len(), &edges)
+        .order
+        .iter()
+        .map(|&c| sys.components[c].name.clone())
+        .collect();
+    assert_ne!(derived, want);
+    let (_, _, derived_csv) = run("derived", &["--order", &derived.join(",")]);
+    assert!(
+        default_csv != derived_csv,
+        "the derived order gives the same run"
+    );
+}
+
+#[test]
+fn a_malformed_stepping_order_annotation_exits_1_with_one_error_line() {
+    let ssd = data("series.ssd").replacen(
+        "  </ssd:System>",
+        r#"    <ssd:Annotations>
+      <ssc:Annotation type="org.uav-ugv-landing.stepping-order">
+        <ul:SteppingOrder xmlns:ul="urn:uav-ugv-landing:ssp" order="c,b,b"/>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>"#,
+        1,
+    );
+    let d = folder_system("cli_bad_annotation", &ssd, &[]);
+    let o = cli(&[d.to_str().unwrap(), "--stop-time", "0.1"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = text(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("landing-master: error: ")
+            && err.contains(
+                "stepping-order annotation (org.uav-ugv-landing.stepping-order): instance 'b' is \
+                 listed twice"
+            ),
+        "{err}"
     );
 }

@@ -654,3 +654,106 @@ fn bad_times_and_options() {
     assert_eq!(e.kind, ErrorKind::Io);
     has(&e, &["cannot create the output file", "x.csv"]);
 }
+
+/// series.ssd (instances c, b, a) with `annotations` as the system's ssd:Annotations content.
+fn series_with_annotations(annotations: &str) -> String {
+    series_with(
+        "  </ssd:System>",
+        &format!("    <ssd:Annotations>\n{annotations}    </ssd:Annotations>\n  </ssd:System>"),
+    )
+}
+
+fn stepping_order(order: &str) -> String {
+    format!(
+        "      <ssc:Annotation type=\"org.uav-ugv-landing.stepping-order\">\n        \
+         <ul:SteppingOrder xmlns:ul=\"urn:uav-ugv-landing:ssp\" order=\"{order}\"/>\n      \
+         </ssc:Annotation>\n"
+    )
+}
+
+#[test]
+fn a_malformed_stepping_order_annotation_is_refused_with_one_line() {
+    let check = |name: &str, annotations: &str, parts: &[&str]| {
+        let text = series_with_annotations(annotations);
+        let e = load_err(name, &text);
+        assert_eq!(e.kind, ErrorKind::System);
+        assert!(!e.message.contains('\n'), "{}", e.message);
+        let at = format!(
+            "SystemStructure.ssd {}: stepping-order annotation (org.uav-ugv-landing.stepping-order): ",
+            line_of(&text, "org.uav-ugv-landing.stepping-order")
+        );
+        has(&e, &[&at]);
+        has(&e, parts);
+    };
+    check(
+        "order_unknown",
+        &stepping_order("c,bb,a"),
+        &["unknown instance 'bb' (did you mean 'b'?) (instances: c, b, a)"],
+    );
+    check(
+        "order_twice",
+        &stepping_order("c,b,c"),
+        &["instance 'c' is listed twice"],
+    );
+    check(
+        "order_missing",
+        &stepping_order("c,a"),
+        &["2 of the 3 instances listed, missing: b; list every instance exactly once"],
+    );
+    check(
+        "order_empty_name",
+        &stepping_order("c,,a"),
+        &["order=\"c,,a\" has an empty instance name"],
+    );
+    check(
+        "order_no_element",
+        "      <ssc:Annotation type=\"org.uav-ugv-landing.stepping-order\"/>\n",
+        &[
+            "expected one <SteppingOrder order=\"a,b,...\"/> element (namespace urn:uav-ugv-landing:ssp)",
+        ],
+    );
+    check(
+        "order_no_attribute",
+        &stepping_order("c,b,a").replace(" order=\"c,b,a\"", ""),
+        &["<ul:SteppingOrder> has no attribute 'order'"],
+    );
+    // Two annotations: the second is named, with the line of the first.
+    let two = stepping_order("c,b,a") + &stepping_order("a,b,c");
+    let text = series_with_annotations(&two);
+    let first = line_of(&text, "org.uav-ugv-landing.stepping-order");
+    let e = load_err("order_two", &text);
+    has(
+        &e,
+        &[&format!(
+            "the system already has one ({first}); give one stepping order"
+        )],
+    );
+    assert!(!e.message.contains('\n'), "{}", e.message);
+    // Other annotations of the system are no stepping order.
+    let other = "      <ssc:Annotation type=\"org.example.other\"><x/></ssc:Annotation>\n";
+    let d = folder_system("order_other", &series_with_annotations(other), &[]);
+    assert_eq!(System::load(&d).unwrap().stepping_order, None);
+}
+
+#[test]
+fn a_bad_order_flag_is_a_usage_error() {
+    let order = |names: &str| Options {
+        order: Some(names.split(',').map(str::to_string).collect()),
+        ..Options::default()
+    };
+    for (names, want) in [
+        (
+            "a,bb,c",
+            "--order: unknown instance 'bb' (did you mean 'b'?) (instances: c, b, a)",
+        ),
+        ("a,b,a", "--order: instance 'a' is listed twice"),
+        (
+            "a,b",
+            "--order: 2 of the 3 instances listed, missing: c; list every instance exactly once",
+        ),
+    ] {
+        let e = sim_err("order_flag", order(names));
+        assert_eq!(e.kind, ErrorKind::Usage);
+        assert_eq!(e.message, want);
+    }
+}

@@ -9,6 +9,7 @@
 mod common;
 
 use common::*;
+use landing_master::options::OrderSource;
 use landing_master::{Algorithm, Options, Simulation, StopReason, System};
 
 const H: f64 = 0.01;
@@ -38,6 +39,67 @@ fn gauss_seidel_order_comes_from_the_connections() {
     )
     .unwrap();
     assert_eq!(jac.step_order_names(), vec!["c", "b", "a"]);
+}
+
+/// series.ssd with the stepping-order annotation `order` on its system.
+fn series_with_stepping_order(order: &str) -> String {
+    let text = data("series.ssd");
+    assert!(text.contains("  </ssd:System>"));
+    text.replacen(
+        "  </ssd:System>",
+        &format!(
+            r#"    <ssd:Annotations>
+      <ssc:Annotation type="org.uav-ugv-landing.stepping-order">
+        <ul:SteppingOrder xmlns:ul="urn:uav-ugv-landing:ssp" order="{order}"/>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>"#
+        ),
+        1,
+    )
+}
+
+#[test]
+fn the_ssd_stepping_order_is_the_default_and_order_overrides_it() {
+    let d = folder_system(
+        "gs_order_annotated",
+        &series_with_stepping_order("c, b,a"),
+        &[],
+    );
+    let sys = System::load(&d).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(sys.stepping_order, Some(vec![0, 1, 2]));
+    let sim = Simulation::new(&sys, Options::default()).unwrap();
+    // Against the signal flow a -> b -> c: every edge lagged, unlike the derived order a, b, c.
+    assert_eq!(sim.step_order_names(), vec!["c", "b", "a"]);
+    assert_eq!(sim.order_source(), OrderSource::Annotation);
+    assert_eq!(sim.gauss_seidel_order().lagged, vec![(1, 0), (2, 1)]);
+    let flag = |names: &[&str]| Options {
+        order: Some(names.iter().map(|s| s.to_string()).collect()),
+        ..series_opts(Algorithm::GaussSeidel)
+    };
+    let sim = Simulation::new(&sys, flag(&["a", "b", "c"])).unwrap();
+    assert_eq!(sim.step_order_names(), vec!["a", "b", "c"]);
+    assert_eq!(sim.order_source(), OrderSource::Flag);
+    drop(sim);
+    // The annotated run is the run with --order c,b,a, bitwise; the derived order gives another.
+    let (s_ann, annotated) = run(&sys, series_opts(Algorithm::GaussSeidel));
+    assert_eq!(s_ann.order, vec!["c", "b", "a"]);
+    assert_eq!(s_ann.order_source, OrderSource::Annotation);
+    assert!(
+        s_ann
+            .to_string()
+            .contains("order             c -> b -> a (the SSD's stepping-order annotation)\n"),
+        "{s_ann}"
+    );
+    assert_eq!(s_ann.to_json()["order_source"], "ssd-annotation");
+    assert_eq!(s_ann.to_json()["order"], serde_json::json!(["c", "b", "a"]));
+    let (_, flagged) = run(&sys, flag(&["c", "b", "a"]));
+    assert_eq!(annotated, flagged);
+    let plain = load_folder("gs_order_plain", "series.ssd");
+    let (s_plain, derived) = run(&plain, series_opts(Algorithm::GaussSeidel));
+    assert_eq!(s_plain.order_source, OrderSource::Connections);
+    assert_eq!(s_plain.order, vec!["a", "b", "c"]);
+    assert_ne!(annotated, derived);
 }
 
 #[test]
