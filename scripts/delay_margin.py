@@ -4,8 +4,8 @@ Usage:
   .venv/bin/python scripts/delay_margin.py [--axis x|y|both] [--delays 0.05:1.5:0.05] \\
       [--set tdpa_a.kd_y=0.7 --set tdpa_g.kd_y=0.7] [--jobs N] [--json out/margin.json]
 
-Definition. Every run is one `landing-master` process on `fmus/Landing.ssp` (Gauss-Seidel order
-tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv, step from the SSD) with
+Definition. Every run is one `landing-master` process on `fmus/Landing.ssp` (Gauss-Seidel in the
+SSD's stepping order, step from the SSD) with
   - the aircraft holding constant height above the platform, no landing logic
     (`tdpa_a.landing_enabled=false`), the PO/PC off on both sides (`tdpa_a.tdpa_on=false`,
     `tdpa_g.tdpa_on=false`), still air (`aircraft.turbulence` and the gust at their defaults: none);
@@ -50,7 +50,7 @@ import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # also when loaded by path
 import landing_runs  # noqa: E402
-from landing_runs import ORDER, ROOT, SYSTEM, master_path  # noqa: E402
+from landing_runs import ROOT, SYSTEM, master_path, stepping_order  # noqa: E402
 
 STOP_TIME = 120.0  # s
 WINDOW = (60.0, 120.0)  # s, where the late peak is taken
@@ -198,7 +198,7 @@ def scan(axes, delays, sets=(), jobs=None, system=SYSTEM):
     wall = time.perf_counter() - t0
     out = {
         "definition": {
-            "system": str(system), "order": ORDER, "stop_time": STOP_TIME, "window": list(WINDOW),
+            "system": str(system), "order": stepping_order(system), "stop_time": STOP_TIME, "window": list(WINDOW),
             "threshold": THRESHOLD, "offset": OFFSET, "base_sets": BASE, "trend": [list(t) for t in TREND],
             "growing": GROWING,
             "excitation": {ax: EXCITE[ax] for ax in axes}, "delays_on": ["link_ag.delay", "link_ga.delay"],

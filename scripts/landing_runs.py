@@ -1,9 +1,11 @@
 """Running the landing master (`landing-master`) from the scripts: one landing per process.
 
 The pieces that scripts/experiments.py, sweep.py, touchdown_study.py, fidelity.py, delay_margin.py
-and passivity_check.py share: the stepping order, where the binary is, the command line of one run,
-running it (with its CSV and summary JSON in a temporary directory when the caller does not keep
-them), reading the CSV back, and the outcome of a landing.
+and passivity_check.py share: where the binary is, the command line of one run, running it (with its
+CSV and summary JSON in a temporary directory when the caller does not keep them), reading the CSV
+back, and the outcome of a landing. Every run steps in the system's own Gauss-Seidel order, the
+stepping-order annotation of fmus/landing/SystemStructure.ssd, which the master uses when no
+`--order` is given (`stepping_order` reads it, for the scripts that report it).
 
 `master_args(system, **options)` turns every keyword into one flag, in the order the keywords are
 given (`stop_time=150` -> `--stop-time 150`; a list or tuple repeats the flag, `record=["a", "b"]`
@@ -20,14 +22,15 @@ import subprocess
 import sys
 import tempfile
 import time
+import xml.etree.ElementTree as ET
+import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SYSTEM = ROOT / "fmus" / "Landing.ssp"
 LANDING = ROOT / "fmus" / "landing"  # the parameter sets and scenarios packaged with the system
 
-# TDPAs step first, then the links sample, then the vehicles apply: in this order the TDPA's
-# effort prediction is exact (no one-step lag between the command and the applied effort).
-ORDER = "tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv"
+# The SSD annotation of the recommended stepping order (master/src/ssp.rs, STEPPING_ORDER_ANNOTATION).
+STEPPING_ORDER_TYPE = "org.uav-ugv-landing.stepping-order"
 STOP_ON_LANDING = ("ugv.landed", "ugv.crashed")  # --stop-when of a run that ends with the landing
 FLAGS = {"start_time", "stop_time", "step_size", "algorithm", "ssv", "set", "stop_when", "scenario",
          "output_file", "record", "decimation", "summary_json"}  # master/src/main.rs, `parse_args`
@@ -36,6 +39,23 @@ LANDED = "landed"
 CRASHED = "crashed"
 OUTSIDE = "touchdown outside the limits"
 NO_TOUCHDOWN = "no touchdown"
+
+
+def stepping_order(system=SYSTEM):
+    """The stepping order of `system` (.ssp or folder) as the master's default uses it: the `order`
+    of its SSD's stepping-order annotation (comma-separated instance names), or None without one."""
+    system = pathlib.Path(system)
+    if system.is_dir():
+        root = ET.parse(system / "SystemStructure.ssd").getroot()
+    else:
+        with zipfile.ZipFile(system) as z:
+            root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+    for a in root.iterfind("ssd:System/ssd:Annotations/ssc:Annotation", ns):
+        if a.get("type") == STEPPING_ORDER_TYPE:
+            return ",".join(n.strip() for n in a[0].get("order").split(","))
+    return None
 
 
 def master_path():
@@ -61,8 +81,9 @@ def missing(system=SYSTEM):
 
 
 def master_args(system, master=None, **options):
-    """The command line of one run: master, system, `--order ORDER`, then the options in their order."""
-    args = [str(master or master_path()), str(system), "--order", ORDER]
+    """The command line of one run: master, system, then the options in their order (no `--order`:
+    the system's own stepping order)."""
+    args = [str(master or master_path()), str(system)]
     for name, value in options.items():
         if name not in FLAGS:
             raise TypeError(f"master_args: no master flag for {name!r}")

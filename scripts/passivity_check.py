@@ -75,10 +75,10 @@ Conventions
   force); power INTO the vehicle at the consumer's port, P_out = f . v > 0, counts as output energy
   (energy leaving the network); P_in = f_partner(t - T) . (v_own - v_land) > 0 is energy entering it.
   The flow is the velocity minus the constant current source v_land (`tdpa_x.v_land`).
-- Rows: the CSV of `landing-master --output-file` with `--decimation 1`, run in the project's
-  Gauss-Seidel order tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv. The row at time t_k holds the
-  values after the step that ends at t_k: the command the TDPA computed for [t_{k-1}, t_k], the E_in it
-  held for it, and the effort the vehicle applied over that step. So margin(k) is fully known at row k;
+- Rows: the CSV of `landing-master --output-file` with `--decimation 1`, run in the system's own
+  Gauss-Seidel order (the SSD's stepping-order annotation: the TDPAs, the links, then the vehicles).
+  The row at time t_k holds the values after the step that ends at t_k: the command the TDPA computed
+  for [t_{k-1}, t_k], the E_in it held for it, and the effort the vehicle applied over that step. So margin(k) is fully known at row k;
   the FMU reports the same quantity one row later (`tdpa_x.margin` at row k+1 pairs the E_in of row k
   with the applied energy up to the command of row k), and the comparison uses that pairing. A packet
   sent at t_n carries the producer's outputs of row n+1 (the links step after the TDPAs).

@@ -9,7 +9,7 @@ from 200 m to about 60 m and the TDPA is active), recorded at every step.
   floating point, libcosim's is n*10^7 ns converted to s; they differ in the last bit at 531 of
   the 4000 points, and the FMUs see it (channel sampling, gust). Tolerance 1e-9 (m, m/s); measured
   2.4e-12 m (aircraft.x), 1.1e-13 m/s (tdpa_g.V_k_des).
-- our Gauss-Seidel default (order tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv) vs libcosim: Jacobi
+- our Gauss-Seidel default (the SSD's stepping order: TDPAs, links, vehicles) vs libcosim: Jacobi
   also lags the forward connections (TDPA -> vehicle, aircraft -> ugv), so each command acts one
   step later. That is an O(h) difference: positions within the distance a vehicle travels in one
   step (V h = 20 m/s * 0.01 s = 0.2 m; measured 0.023 m, ugv.x) and halving h halves it.
@@ -42,7 +42,6 @@ H = 0.01
 T = 40.0
 N = int(round(T / H))
 T_FMPY = 10.0
-ORDER = "tdpa_a,tdpa_g,link_ag,link_ga,aircraft,ugv"
 VARS = ["aircraft.x", "aircraft.y", "aircraft.h", "ugv.x", "ugv.y", "tdpa_a.V_k_des", "tdpa_g.V_k_des"]
 POSITIONS = VARS[:5]
 ROUNDING = 1e-9  # m, m/s: agreement of two masters with the same semantics
@@ -167,13 +166,13 @@ def test_jacobi_master_agrees_with_libcosim_to_rounding(libcosim, jacobi):
 @pytest.mark.skip(reason="not met with the initial-storage default: after the aircraft's E0 runs out (about 29 s) its PC switches on intermittently (duty 8 % Gauss-Seidel, 23 % Jacobi) and Gauss-Seidel differs from libcosim's Jacobi by 1.71 m (aircraft.x) over 40 s, not O(h): 0.82 m at h/2, 1.06 m at h/4; with budget = 0 it is 0.0017 m (README)")
 def test_gauss_seidel_differs_from_libcosim_by_the_one_step_lag(tmp, libcosim):
     _, lc = libcosim
-    gs = run_master(tmp, "gs", "--order", ORDER)
+    gs = run_master(tmp, "gs")
     diff = max_diff(gs, lc)
     for v in POSITIONS:
         assert diff[v] < V_MAX * H, (v, diff)
     assert diff["ugv.x"] > ROUNDING  # the lag is there: Gauss-Seidel is not Jacobi
     # O(h): with half the step the Gauss-Seidel - Jacobi difference halves (our Jacobi = libcosim above).
-    gs2 = run_master(tmp, "gs2", "--order", ORDER, step=H / 2)
+    gs2 = run_master(tmp, "gs2", step=H / 2)
     jac2 = run_master(tmp, "jac2", "--algorithm", "jacobi", step=H / 2)
     diff2 = max_diff(gs2, jac2)
     for v in ["aircraft.y", "ugv.x", "ugv.y"]:

@@ -2,8 +2,9 @@
 //! zero delay from a synchronised start, is `tdpa-fmu/tests/fmu.rs`).
 //!
 //! Every run goes through the master library in-process on the packaged system `fmus/landing`
-//! (run `scripts/package` first; `scripts/test` does it), in the order that makes the TDPA's effort
-//! prediction exact: the TDPAs step first, then the links sample, then the vehicles apply the command.
+//! (run `scripts/package` first; `scripts/test` does it), in the system's own stepping order (the
+//! SSD's annotation, the master's default), which makes the TDPA's effort prediction exact: the TDPAs
+//! step first, then the links sample, then the vehicles apply the command.
 //! The sweeps run in parallel threads (`System` is `Send + Sync`). Passivity is judged on the applied
 //! quantities (`tdpa_x.margin`: received E_in minus the output energy of the commands sent with the
 //! effort the vehicle reports as applied), and only in the epoch in which the PC is on.
@@ -15,7 +16,6 @@ use landing_master::{Options, Series, Simulation, System};
 
 /// Rounding allowance of the passivity margin: the PC's trigger threshold eps (1e-6 J).
 const MARGIN_TOL: f64 = 1e-6;
-const ORDER: [&str; 6] = ["tdpa_a", "tdpa_g", "link_ag", "link_ga", "aircraft", "ugv"];
 const DELAYS: [f64; 9] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
 
 fn system() -> &'static System {
@@ -63,7 +63,6 @@ fn run(label: &str, ssvs: &[&str], sets: &[String], scenario: Option<&str>, stop
         sys,
         Options {
             stop_time: Some(stop),
-            order: Some(ORDER.iter().map(|s| s.to_string()).collect()),
             ssv_files: ssvs.iter().map(|n| ssv(n)).collect(),
             sets: sets.to_vec(),
             scenario: scenario.map(ssv),
@@ -728,7 +727,6 @@ fn a_landed_aircraft_is_carried_on_the_platform_for_10_s() {
         sys,
         Options {
             stop_time: Some(70.0),
-            order: Some(ORDER.iter().map(|s| s.to_string()).collect()),
             ssv_files: vec![ssv("fig9.ssv")],
             sets,
             record: [
