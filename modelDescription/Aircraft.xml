@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{b59d3553-d60e-8a22-a7e0-b49162c59766}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{feadcb20-9c32-80b6-94f4-45c56304ac39}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -37,6 +37,7 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -49,9 +50,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -74,7 +77,7 @@
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="chi_des" valueReference="2" description="Desired course, from the runway axis towards y" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="h_des" valueReference="3" description="Desired height above the runway" causality="input" variability="continuous">
       <Real unit="m" start="15"/>
@@ -104,7 +107,7 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="psi_g" valueReference="12" description="Ground vehicle: heading of the platform (capture)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wind_car_x" valueReference="13" description="The ground vehicle&apos;s flow field at the aircraft, along the runway (added to the wind)" causality="input" variability="continuous">
       <Real unit="m/s" min="-50" max="50" start="0"/>
@@ -140,43 +143,43 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="chi" valueReference="24" description="Course, from the runway axis towards y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="V_a" valueReference="25" description="Airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="alpha" valueReference="26" description="Angle of attack" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="27" description="Sideslip angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="28" description="Roll angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="29" description="Pitch angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="psi" valueReference="30" description="Heading, from the runway axis towards y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="p" valueReference="31" description="Roll rate (body)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="q" valueReference="32" description="Pitch rate (body)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="33" description="Yaw rate (body)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="delta_e" valueReference="34" description="Elevator (positive trailing edge down)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="delta_a" valueReference="35" description="Aileron" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="delta_r" valueReference="36" description="Rudder (yaw damper only; 0 by default)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="delta_t" valueReference="37" description="Throttle 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
@@ -248,7 +251,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="Omega" valueReference="60" description="Propeller speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="STE_dot_sp" valueReference="61" description="TECS specific total energy rate setpoint" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s3"/>
@@ -269,10 +272,10 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="theta_sp" valueReference="67" description="TECS pitch setpoint" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="phi_c" valueReference="68" description="Commanded roll angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="underspeed" valueReference="69" description="TECS under-speed ratio 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
@@ -296,13 +299,13 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="p_g" valueReference="76" description="Dryden roll-rate gust (turb_p_gust), body x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="q_g" valueReference="77" description="Dryden pitch-rate gust (turb_qr_gust), body y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="r_g" valueReference="78" description="Dryden yaw-rate gust (turb_qr_gust), body z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="sigma_u" valueReference="79" description="Dryden sigma_u = sigma_v at the present height (at turb_h_ref when that is &gt; 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
@@ -338,7 +341,7 @@
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="chi0" valueReference="90" description="Initial course" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="h_crash" valueReference="91" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1"/>
@@ -395,7 +398,7 @@
       <Real unit="m/s" min="0" max="30" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wind_from" valueReference="109" description="Direction the mean wind blows from, from the runway axis towards y (0: headwind, pi/2: crosswind from the right)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="wind_shear" valueReference="110" description="Mean wind with MIL-F-8785C&apos;s logarithmic shear profile W20 ln(h/z0)/ln(20 ft/z0), z0 = 0.15 ft (Category C); false: W20 at every height" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
@@ -422,7 +425,7 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="gust_dir" valueReference="118" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="gust_t_up" valueReference="119" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
@@ -476,7 +479,7 @@
       <Real unit="1" min="0" max="20" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="FL_ACC_K" valueReference="136" description="Flare: pitch setpoint per unit (g) of vertical-acceleration error (acceleration feedback against gust-induced heave)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0" max="10" start="0.2"/>
+      <Real unit="rad" displayUnit="deg" min="0" max="10" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="FL_VERT_ACC" valueReference="137" description="Flare: pitch-setpoint rate limit as a vertical acceleration (replaces FW_T_VERT_ACC while flare is true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="1000" start="100"/>
@@ -497,10 +500,10 @@
       <Real unit="m/s" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="FW_P_LIM_MIN" valueReference="143" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="-0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="FW_P_LIM_MAX" valueReference="144" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="FW_AIRSPD_MIN" valueReference="145" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="17"/>
@@ -521,7 +524,7 @@
       <Real unit="s" start="-0.52"/>
     </ScalarVariable>
     <ScalarVariable name="delta_e_max" valueReference="151" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_hold" valueReference="152" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
@@ -533,7 +536,7 @@
       <Real unit="1/s" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="phi_max" valueReference="155" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="kp_phi" valueReference="156" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.5"/>
@@ -545,13 +548,13 @@
       <Real unit="s" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="delta_a_max" valueReference="159" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="k_bank_prot" valueReference="160" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="roll_rate_max" valueReference="161" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.7853981633974483"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="k_yaw_damper" valueReference="162" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
@@ -560,7 +563,7 @@
       <Real unit="s" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="delta_r_max" valueReference="164" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

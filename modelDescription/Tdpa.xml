@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{ed60c4a7-8172-8c10-a707-bf0bf9957503}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{176afa64-2133-8955-a59e-8f643ca430f7}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -34,12 +34,14 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -110,7 +112,7 @@
       <Real unit="m/s" min="0" max="200" start="28"/>
     </ScalarVariable>
     <ScalarVariable name="chi_max" valueReference="18" description="Course command limit |chi_des| &lt;= chi_max (30 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0" max="1.5707963267948966" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="eps" valueReference="19" description="The PC acts when W &lt; -eps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J" min="0" max="1000000000" start="0.000001"/>
@@ -212,7 +214,7 @@
       <Real unit="m/s" min="0" max="100" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="gate_phi" valueReference="52" description="Flare gate bound on |roll|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0" max="1.5707963267948966" start="0.17453292519943295"/>
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.17453292519943295"/>
     </ScalarVariable>
     <ScalarVariable name="gate_h_tol" valueReference="53" description="The gate is evaluated once h_rel &lt;= h_flare + gate_h_tol" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.25"/>
@@ -290,10 +292,10 @@
       <Real unit="m/s" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="chi" valueReference="78" description="Own course (direction of the effort vector)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="79" description="Own roll angle (flare gate)" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="f" valueReference="80" description="Effort line at the held command: f(V&apos;) = clamp(f + df_dV (V&apos; - V_k_des), f_min, f_max); aircraft: T_line (the thrust command T_cmd with the speed-path limits removed), ground: f_est" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
@@ -386,7 +388,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="chi_des" valueReference="110" description="Course command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="h_des" valueReference="111" description="Height command (landing state machine, aircraft side)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -437,7 +439,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="chi_hat" valueReference="127" description="Course command before the PC" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="W" valueReference="128" description="Passivity observer, eq. 12/13" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>

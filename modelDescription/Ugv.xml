@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{75fe06db-6049-8388-8013-bd71aad2b2a4}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{2c58af6a-0d9f-8782-9273-fa5b5ef5fed9}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Ugv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -31,6 +31,7 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -40,9 +41,11 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -62,10 +65,10 @@
       <Real unit="s"/>
     </ScalarVariable>
     <ScalarVariable name="V_k_des" valueReference="1" description="Desired ground speed (after the TDPA passivity controller)" causality="input" variability="continuous">
-      <Real unit="m/s" start="20"/>
+      <Real unit="m/s" displayUnit="km/h" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="chi_des" valueReference="2" description="Desired course, from the runway axis towards +y" causality="input" variability="continuous">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x_a" valueReference="3" description="Aircraft true position along the runway (physical contact, not the radio); propagated with vx_a between samples" causality="input" variability="continuous">
       <Real unit="m" start="-200"/>
@@ -101,16 +104,16 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="V_k" valueReference="14" description="Ground speed V_k,g (the port&apos;s flow)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <ScalarVariable name="chi" valueReference="15" description="Course (psi + slip angle), in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="psi" valueReference="16" description="Heading of the car and platform, in (-pi, pi]" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="delta" valueReference="17" description="Front-wheel steering angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="F_x" valueReference="18" description="Applied drive force (after drive lag and limits; negative = braking)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
@@ -197,10 +200,10 @@
       <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="V_k0" valueReference="46" description="Initial ground speed (steady state: drive force = road load, integrator preset)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="60" start="20"/>
+      <Real unit="m/s" displayUnit="km/h" min="0" max="60" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="chi0" valueReference="47" description="Initial course and heading" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_g" valueReference="48" description="Mass of car plus platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="100" max="20000" start="1650"/>
@@ -257,10 +260,10 @@
       <Real unit="m" min="0" max="10" start="1.422"/>
     </ScalarVariable>
     <ScalarVariable name="delta_max" valueReference="66" description="Steering-angle limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.01" max="1.5" start="1.066"/>
+      <Real unit="rad" displayUnit="deg" min="0.01" max="1.5" start="1.066"/>
     </ScalarVariable>
     <ScalarVariable name="delta_dot_max" valueReference="67" description="Steering-rate limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.01" max="10" start="0.4"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.01" max="10" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="K_chi" valueReference="68" description="Course gain: commanded course rate per course error (tau_chi = 1/K_chi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="20" start="1"/>

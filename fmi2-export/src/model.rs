@@ -156,6 +156,10 @@ pub enum Kind<M> {
         set: Option<Setter<M, f64>>,
         start: Option<f64>,
         unit: &'static str,
+        /// Display unit (FMI 2.0 section 2.2.2), one of the unit's `DisplayUnit`s; empty: the
+        /// unit's default (`deg` for `rad`, `deg/s` for `rad/s`, `deg/s2` for `rad/s2`, else the
+        /// unit itself).
+        display_unit: &'static str,
         min: Option<f64>,
         max: Option<f64>,
         /// Declared with [`Var::positive`]: a parameter value must be > 0 (FMI's `min` is inclusive,
@@ -216,6 +220,7 @@ impl VarValue for f64 {
             set,
             start: None,
             unit: "",
+            display_unit: "",
             min: None,
             max: None,
             positive: false,
@@ -322,6 +327,16 @@ impl<M> Var<M> {
         match &mut self.kind {
             Kind::Real { unit, .. } => *unit = u,
             _ => panic!("unit on non-Real variable {}", self.name),
+        }
+        self
+    }
+
+    /// Display unit of a Real variable, one its unit defines (`km/h` for `m/s`, ...): tools show and
+    /// accept values in it. Angles get `deg` without asking.
+    pub fn display_unit(&mut self, d: &'static str) -> &mut Self {
+        match &mut self.kind {
+            Kind::Real { display_unit, .. } => *display_unit = d,
+            _ => panic!("display_unit on non-Real variable {}", self.name),
         }
         self
     }

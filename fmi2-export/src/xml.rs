@@ -49,6 +49,7 @@ pub fn check_table<M>(t: &VarTable<M>) -> Result<(), String> {
         }
         if let Kind::Real {
             unit,
+            display_unit,
             start,
             min,
             max,
@@ -58,6 +59,13 @@ pub fn check_table<M>(t: &VarTable<M>) -> Result<(), String> {
         {
             if unit.is_empty() {
                 return Err(format!("Real variable {} has no unit", v.name));
+            }
+            if !display_unit.is_empty() && !display_units(unit).iter().any(|d| d.0 == *display_unit)
+            {
+                return Err(format!(
+                    "display unit {display_unit} of {} is not one unit {unit} defines",
+                    v.name
+                ));
             }
             if base_unit(unit).is_none() {
                 return Err(format!(
@@ -210,6 +218,30 @@ fn base_unit(name: &str) -> Option<Vec<(&'static str, i32)>> {
     Some(u)
 }
 
+/// The display units a unit defines, `(name, factor)` with `display = factor * value` (FMI 2.0
+/// section 2.2.2, `DisplayUnit`); the first is the default of a variable of that unit.
+pub(crate) fn display_units(unit: &str) -> &'static [(&'static str, f64)] {
+    const DEG: f64 = 180.0 / std::f64::consts::PI;
+    match unit {
+        "rad" => &[("deg", DEG)],
+        "rad/s" => &[("deg/s", DEG)],
+        "rad/s2" => &[("deg/s2", DEG)],
+        "m/s" => &[("km/h", 3.6)],
+        _ => &[],
+    }
+}
+
+/// The display unit written for a Real variable: the declared one, else the default of an angle's
+/// unit (`deg`, `deg/s`, `deg/s2`); None: the unit itself.
+fn display_unit_of(unit: &str, declared: &'static str) -> Option<&'static str> {
+    if !declared.is_empty() {
+        return Some(declared);
+    }
+    unit.starts_with("rad")
+        .then(|| display_units(unit).first().map(|d| d.0))
+        .flatten()
+}
+
 /// A 128-bit FNV-1a style hash formatted as a GUID.
 fn guid_of(text: &str) -> String {
     let mut h1: u64 = 0xcbf2_9ce4_8422_2325;
@@ -337,6 +369,10 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
                 let attrs: Vec<(&str, String)> =
                     base.iter().map(|(k, e)| (*k, e.to_string())).collect();
                 x.open("BaseUnit", &attrs, true);
+                for (name, factor) in display_units(u) {
+                    let a = [("name", (*name).into()), ("factor", num(*factor))];
+                    x.open("DisplayUnit", &a, true);
+                }
                 x.close("Unit");
             }
             None => x.open("Unit", &[("name", (*u).into())], true),
@@ -395,11 +431,15 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
             Kind::Real {
                 start,
                 unit,
+                display_unit,
                 min,
                 max,
                 ..
             } => {
                 let mut a: Vec<(&str, String)> = vec![("unit", (*unit).into())];
+                if let Some(d) = display_unit_of(unit, display_unit) {
+                    a.push(("displayUnit", d.into()));
+                }
                 if let Some(m) = min {
                     a.push(("min", num(*m)));
                 }
@@ -534,6 +574,19 @@ mod tests {
             "{e}"
         );
         assert_eq!(base_unit("J/kg"), Some(vec![("m", 2), ("s", -2)]));
+    }
+
+    #[test]
+    fn angles_show_in_degrees_and_a_declared_display_unit_must_exist() {
+        assert_eq!(display_unit_of("rad", ""), Some("deg"));
+        assert_eq!(display_unit_of("rad/s", ""), Some("deg/s"));
+        assert_eq!(display_unit_of("m/s", ""), None);
+        assert_eq!(display_unit_of("m/s", "km/h"), Some("km/h"));
+        let (name, f) = display_units("rad")[0];
+        assert_eq!(name, "deg");
+        assert!((f * std::f64::consts::PI - 180.0).abs() < 1e-12);
+        assert!(display_units("m/s").iter().any(|d| d == &("km/h", 3.6)));
+        assert!(display_units("N").is_empty());
     }
 
     #[test]

@@ -399,10 +399,12 @@ fn model_description_is_well_formed() {
     assert!(xml.contains("<ScalarVariable name=\"time\" valueReference=\"0\""));
     assert!(xml.contains("name=\"tau\" valueReference=\"1\""));
     assert!(xml.contains("<Real unit=\"s\" min=\"0.001\" max=\"100\" start=\"0.5\"/>"));
-    // Outputs x (index 11) and steps (index 12); both are initial unknowns.
-    assert!(
-        xml.contains("<Outputs>\n      <Unknown index=\"11\"/>\n      <Unknown index=\"12\"/>")
-    );
+    // Outputs x (index 11) and steps (index 12), states of the lag that no input moves at the same
+    // instant (neither declares a dependency); both are initial unknowns.
+    assert!(xml.contains(
+        "<Outputs>\n      <Unknown index=\"11\" dependencies=\"\" dependenciesKind=\"\"/>\n      \
+         <Unknown index=\"12\" dependencies=\"\" dependenciesKind=\"\"/>"
+    ));
     assert!(xml.contains("<InitialUnknowns>\n      <Unknown index=\"11\"/>"));
     assert!(xml.contains("<Unit name=\"m/s\"") || !xml.contains("unit=\"m/s\""));
     assert!(xml.contains("canGetAndSetFMUstate=\"true\""));

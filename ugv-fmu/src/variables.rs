@@ -24,7 +24,8 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
             },
         ),
     )
-    .unit("m/s");
+    .unit("m/s")
+    .display_unit("km/h");
     t.input(
         "chi_des",
         "Desired course, from the runway axis towards +y",
@@ -108,7 +109,8 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
     t.output("vy", "Ground velocity to the right", |m| m.out.vy)
         .unit("m/s");
     t.output("V_k", "Ground speed V_k,g (the port's flow)", |m| m.lon.v)
-        .unit("m/s");
+        .unit("m/s")
+        .display_unit("km/h");
     t.output("chi", "Course (psi + slip angle), in (-pi, pi]", |m| {
         m.out.chi
     })
@@ -306,6 +308,7 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         fmi2_export::field!(p.v_k0),
     )
     .unit("m/s")
+    .display_unit("km/h")
     .range(0.0, 60.0);
     t.parameter(
         "chi0",
