@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{feadcb20-9c32-80b6-94f4-45c56304ac39}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{a487bb14-83cf-8821-be42-98a5fb8e711a}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -329,67 +329,67 @@
       <Real unit="s" min="0.00001" max="0.02" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="86" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y0" valueReference="87" description="Initial position towards y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="h0" valueReference="88" description="Initial height above the runway" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="15"/>
+      <Real unit="m" min="0" max="10000" start="15"/>
     </ScalarVariable>
     <ScalarVariable name="V_k0" valueReference="89" description="Initial ground speed (trimmed level flight; the airspeed must lie in FW_AIRSPD_MIN..FW_AIRSPD_MAX)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="20"/>
+      <Real unit="m/s" max="100" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="chi0" valueReference="90" description="Initial course" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="h_crash" valueReference="91" description="Height below which the aircraft has hit the ground (the step ends with fmi2Discard)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-100" max="100" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="mass" valueReference="92" description="Aircraft mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="11"/>
+      <Real unit="kg" max="1000" start="11"/>
     </ScalarVariable>
     <ScalarVariable name="Jx" valueReference="93" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.8244"/>
+      <Real unit="kg.m2" max="10000" start="0.8244"/>
     </ScalarVariable>
     <ScalarVariable name="Jy" valueReference="94" description="Pitch moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.135"/>
+      <Real unit="kg.m2" max="10000" start="1.135"/>
     </ScalarVariable>
     <ScalarVariable name="Jz" valueReference="95" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="1.759"/>
+      <Real unit="kg.m2" max="10000" start="1.759"/>
     </ScalarVariable>
     <ScalarVariable name="Jxz" valueReference="96" description="Product of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.1204"/>
+      <Real unit="kg.m2" min="-10000" max="10000" start="0.1204"/>
     </ScalarVariable>
     <ScalarVariable name="S_wing" valueReference="97" description="Wing area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="0.55"/>
+      <Real unit="m2" max="100" start="0.55"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="98" description="Wing span" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.8956"/>
+      <Real unit="m" max="100" start="2.8956"/>
     </ScalarVariable>
     <ScalarVariable name="c" valueReference="99" description="Mean aerodynamic chord" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.18994"/>
+      <Real unit="m" max="10" start="0.18994"/>
     </ScalarVariable>
     <ScalarVariable name="rho" valueReference="100" description="Air density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1.2682"/>
+      <Real unit="kg/m3" max="2" start="1.2682"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="101" description="Gravity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" max="20" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="C_D_p" valueReference="102" description="Parasitic drag coefficient of the drag polar" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.043"/>
+      <Real unit="1" min="0" max="1" start="0.043"/>
     </ScalarVariable>
     <ScalarVariable name="C_n_p" valueReference="103" description="Yaw moment due to roll rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-0.069"/>
+      <Real unit="1" min="-1" max="1" start="-0.069"/>
     </ScalarVariable>
     <ScalarVariable name="wind_x" valueReference="104" description="Steady wind (air velocity) along the runway" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wind_y" valueReference="105" description="Steady wind (air velocity) towards y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wind_h" valueReference="106" description="Steady wind (air velocity) upwards" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="turbulence" valueReference="107" description="Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe (W20 = 15, 30, 45 kt), 4 from the mean wind (W20 = wind_w20)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
@@ -419,13 +419,13 @@
       <Real unit="m" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="gust_t0" valueReference="116" description="Start time of the 1-cosine gust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5"/>
+      <Real unit="s" min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="gust_amp" valueReference="117" description="Amplitude of the 1-cosine gust (0 = off)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-50" max="50" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="gust_dir" valueReference="118" description="Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the right)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="gust_t_up" valueReference="119" description="Ramp-up duration of the gust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="2"/>
@@ -437,43 +437,43 @@
       <Real unit="s" min="0" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_CLMB_MAX" valueReference="122" description="TECS maximum climb rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="5"/>
+      <Real unit="m/s" max="50" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_SINK_MIN" valueReference="123" description="TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="4"/>
+      <Real unit="m/s" max="50" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_SINK_MAX" valueReference="124" description="TECS maximum sink rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="5"/>
+      <Real unit="m/s" max="50" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_ALT_TC" valueReference="125" description="TECS altitude time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="3"/>
+      <Real unit="s" max="100" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_TAS_TC" valueReference="126" description="TECS speed time constant (applied to ground speed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="2"/>
+      <Real unit="s" max="100" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_HRATE_FF" valueReference="127" description="TECS height-rate feed-forward" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.8"/>
+      <Real unit="1" min="0" max="1" start="0.8"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_STE_R_TC" valueReference="128" description="TECS total energy rate estimate filter time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.4"/>
+      <Real unit="s" max="10" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_SPD_R_TC" valueReference="129" description="Speed-rate estimate filter time constant (stands in for PX4&apos;s airspeed filter)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.05"/>
+      <Real unit="s" max="10" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_THR_DAMP" valueReference="130" description="TECS thrust damping gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.5"/>
+      <Real unit="1" min="0" max="10" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_I_GAIN_THR" valueReference="131" description="TECS thrust integrator gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3"/>
+      <Real unit="1/s" min="0" max="10" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_I_GAIN_PIT" valueReference="132" description="TECS pitch integrator gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.3"/>
+      <Real unit="1/s" min="0" max="10" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_PTCH_DAMP" valueReference="133" description="TECS pitch damping gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.3"/>
+      <Real unit="1" min="0" max="10" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_SPDWEIGHT" valueReference="134" description="TECS speed weight (0 height only, 1 balanced, 2 speed only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="FL_PTCH_DAMP" valueReference="135" description="Flare: pitch damping gain on the height-rate error (replaces FW_T_PTCH_DAMP while flare is true)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="20" start="4"/>
@@ -488,82 +488,82 @@
       <Real unit="1" min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_SEB_R_FF" valueReference="139" description="TECS energy balance rate feed-forward gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1"/>
+      <Real unit="1" min="0" max="10" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_VERT_ACC" valueReference="140" description="TECS vertical acceleration limit (pitch setpoint rate limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="7"/>
+      <Real unit="m/s2" max="50" start="7"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_CLMB_R_SP" valueReference="141" description="Climb rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="3"/>
+      <Real unit="m/s" max="50" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_SINK_R_SP" valueReference="142" description="Sink rate of the altitude reference" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="2"/>
+      <Real unit="m/s" max="50" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="FW_P_LIM_MIN" valueReference="143" description="Minimum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="0" start="-0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="FW_P_LIM_MAX" valueReference="144" description="Maximum pitch setpoint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.3490658503988659"/>
     </ScalarVariable>
     <ScalarVariable name="FW_AIRSPD_MIN" valueReference="145" description="Minimum airspeed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="17"/>
+      <Real unit="m/s" max="100" start="17"/>
     </ScalarVariable>
     <ScalarVariable name="FW_AIRSPD_MAX" valueReference="146" description="Maximum airspeed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="26"/>
+      <Real unit="m/s" max="100" start="26"/>
     </ScalarVariable>
     <ScalarVariable name="FW_AIRSPD_TRIM" valueReference="147" description="Trim airspeed (sets the under-speed band, 15 %)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="20"/>
+      <Real unit="m/s" max="100" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="FW_T_I_THR_MAX" valueReference="148" description="Bound of the TECS thrust integrator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="20"/>
+      <Real unit="N" min="0" max="1000" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="kp_theta" valueReference="149" description="Pitch loop proportional gain (negative: positive elevator pitches down)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="-3"/>
+      <Real unit="1" min="-100" max="0" start="-3"/>
     </ScalarVariable>
     <ScalarVariable name="kd_theta" valueReference="150" description="Pitch loop rate gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="-0.52"/>
+      <Real unit="s" min="-100" max="0" start="-0.52"/>
     </ScalarVariable>
     <ScalarVariable name="delta_e_max" valueReference="151" description="Elevator limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" max="1" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_hold" valueReference="152" description="Hold the thrust command at the initial trim thrust (energy test mode); TECS pitch stays active" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="kp_chi" valueReference="153" description="Course loop proportional gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2"/>
+      <Real unit="1" max="100" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="ki_chi" valueReference="154" description="Course loop integral gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0.5"/>
+      <Real unit="1/s" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="phi_max" valueReference="155" description="Roll limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" max="1.3962634015954636" start="0.5235987755982988"/>
     </ScalarVariable>
     <ScalarVariable name="kp_phi" valueReference="156" description="Roll loop proportional gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.5"/>
+      <Real unit="1" max="100" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="ki_phi" valueReference="157" description="Roll loop integral gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="0"/>
+      <Real unit="1/s" min="0" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="kd_phi" valueReference="158" description="Roll loop rate gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.05"/>
+      <Real unit="s" min="0" max="100" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="delta_a_max" valueReference="159" description="Aileron limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+      <Real unit="rad" displayUnit="deg" max="1" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="k_bank_prot" valueReference="160" description="Bank-angle protection: extra roll-loop stiffness beyond phi_max" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="10"/>
+      <Real unit="1" min="0" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="roll_rate_max" valueReference="161" description="Rate limit of the bank command" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.7853981633974483"/>
+      <Real unit="rad/s" displayUnit="deg/s" max="10" start="0.7853981633974483"/>
     </ScalarVariable>
     <ScalarVariable name="k_yaw_damper" valueReference="162" description="Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0"/>
+      <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_yaw_washout" valueReference="163" description="Yaw damper washout time constant" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1"/>
+      <Real unit="s" max="100" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="delta_r_max" valueReference="164" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" max="1" start="0.5235987755982988"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Channel" guid="{4251efcf-4be2-8194-a055-86e3c46d0461}" description="One direction of a delayed, jittered, lossy radio link: timestamped packets of 16 lanes, newest-by-send-time hold, age for extrapolation" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Channel" guid="{5b466977-56df-8af1-9cd7-e595a903fa51}" description="One direction of a delayed, jittered, lossy radio link: timestamped packets of 16 lanes, newest-by-send-time hold, age for extrapolation" version="0.1.0" generationTool="fmi2-export (uav-ugv-landing)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Channel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -171,19 +171,19 @@
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="delay_step_time" valueReference="46" description="Send time from which the delay is delay_after (1e9 = never)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1000000000"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="1000000000"/>
     </ScalarVariable>
     <ScalarVariable name="delay_after" valueReference="47" description="One-way delay of packets sent from delay_step_time on" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="delay_step_time2" valueReference="48" description="Send time from which the delay is delay_after2 (1e9 = never; &gt;= delay_step_time)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1000000000"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="1000000000"/>
     </ScalarVariable>
     <ScalarVariable name="delay_after2" valueReference="49" description="One-way delay of packets sent from delay_step_time2 on" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="delay_step_time3" valueReference="50" description="Send time from which the delay is delay_after3 (1e9 = never; &gt;= delay_step_time2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1000000000"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="1000000000"/>
     </ScalarVariable>
     <ScalarVariable name="delay_after3" valueReference="51" description="One-way delay of packets sent from delay_step_time3 on" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
@@ -216,13 +216,13 @@
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="blackout_start" valueReference="61" description="Start of blackout window 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="blackout_duration" valueReference="62" description="Duration of blackout window 1 (0 = none): packets in flight during it are lost" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="blackout_start2" valueReference="63" description="Start of blackout window 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="blackout_duration2" valueReference="64" description="Duration of blackout window 2 (0 = none): packets in flight during it are lost" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>

@@ -279,75 +279,87 @@ pub(crate) fn declare(t: &mut fmi2_export::VarTable<crate::Aircraft>) {
         fmi2_export::field!(p.lat.kp_chi),
     )
     .unit("1")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "ki_chi",
         "Course loop integral gain",
         fmi2_export::field!(p.lat.ki_chi),
     )
-    .unit("1/s");
+    .unit("1/s")
+    .range(0.0, 100.0);
     t.parameter("phi_max", "Roll limit", fmi2_export::field!(p.lat.phi_max))
         .unit("rad")
-        .positive();
+        .positive()
+        .max(80.0 * std::f64::consts::PI / 180.0);
     t.parameter(
         "kp_phi",
         "Roll loop proportional gain",
         fmi2_export::field!(p.lat.kp_phi),
     )
     .unit("1")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "ki_phi",
         "Roll loop integral gain",
         fmi2_export::field!(p.lat.ki_phi),
     )
-    .unit("1/s");
+    .unit("1/s")
+    .range(0.0, 100.0);
     t.parameter(
         "kd_phi",
         "Roll loop rate gain",
         fmi2_export::field!(p.lat.kd_phi),
     )
-    .unit("s");
+    .unit("s")
+    .range(0.0, 100.0);
     t.parameter(
         "delta_a_max",
         "Aileron limit",
         fmi2_export::field!(p.lat.da_max),
     )
     .unit("rad")
-    .positive();
+    .positive()
+    .max(1.0);
     t.parameter(
         "k_bank_prot",
         "Bank-angle protection: extra roll-loop stiffness beyond phi_max",
         fmi2_export::field!(p.lat.k_bank_prot),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 1000.0);
     t.parameter(
         "roll_rate_max",
         "Rate limit of the bank command",
         fmi2_export::field!(p.lat.roll_rate_max),
     )
     .unit("rad/s")
-    .positive();
+    .positive()
+    .max(10.0);
     t.parameter(
         "k_yaw_damper",
         "Yaw damper gain (washed-out yaw rate to rudder; 0 = no rudder, as in the paper)",
         fmi2_export::field!(p.lat.k_yd),
     )
-    .unit("s");
+    .unit("s")
+    .range(0.0, 100.0);
     t.parameter(
         "tau_yaw_washout",
         "Yaw damper washout time constant",
         fmi2_export::field!(p.lat.tau_yd),
     )
     .unit("s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "delta_r_max",
         "Rudder limit",
         fmi2_export::field!(p.lat.dr_max),
     )
     .unit("rad")
-    .positive();
+    .positive()
+    .max(1.0);
 }
 
 #[cfg(test)]

@@ -243,60 +243,17 @@ pub struct Aircraft {
     t_g_in: f64,
 }
 
-fn check_nonneg(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
-    if v.is_nan() || v < 0.0 || !v.is_finite() {
-        return Err(ModelError::new(format!(
-            "parameter {name} = {v} {unit} must be >= 0"
-        )));
-    }
-    Ok(())
-}
-
-fn check_finite(name: &str, v: f64, unit: &str) -> Result<(), ModelError> {
-    if !v.is_finite() {
-        return Err(ModelError::new(format!(
-            "parameter {name} = {v} {unit} must be finite"
-        )));
-    }
-    Ok(())
-}
-
 impl Aircraft {
     fn validate_controllers(&self) -> Result<(), ModelError> {
         let t = &self.p.tecs;
         let l = &self.p.lat;
-        // dt_internal has its declared range, and the TECS and lateral parameters that must be > 0
-        // are declared positive (`src/variables.rs`): the layer refuses a bad value when it is set.
-        for (n, v, u) in [
-            ("FW_T_HRATE_FF", t.hrate_ff, "1"),
-            ("FW_T_THR_DAMP", t.thr_damp, "1"),
-            ("FW_T_I_GAIN_THR", t.i_gain_thr, "1/s"),
-            ("FW_T_I_GAIN_PIT", t.i_gain_pit, "1/s"),
-            ("FW_T_PTCH_DAMP", t.ptch_damp, "1"),
-            ("FW_T_SPDWEIGHT", t.spdweight, "1"),
-            ("FL_PTCH_DAMP", t.fl_ptch_damp, "1"),
-            ("FL_SPDWEIGHT", t.fl_spdweight, "1"),
-            ("FL_ACC_K", t.fl_acc_k, "rad"),
-            ("FW_T_SEB_R_FF", t.seb_r_ff, "1"),
-            ("FW_T_I_THR_MAX", t.i_thr_max, "N"),
-            ("ki_chi", l.ki_chi, "1/s"),
-            ("ki_phi", l.ki_phi, "1/s"),
-            ("kd_phi", l.kd_phi, "s"),
-            ("k_yaw_damper", l.k_yd, "s"),
-            ("k_bank_prot", l.k_bank_prot, "1"),
-        ] {
-            check_nonneg(n, v, u)?;
-        }
+        // Every controller parameter has its declared range (`src/variables.rs`; positivity where
+        // a value must be > 0): the layer refuses a bad value, NaN and infinity when it is set. What
+        // is left are the strict and the relational bounds.
         if t.kp_theta.is_nan() || t.kp_theta >= 0.0 {
             return Err(ModelError::new(format!(
                 "parameter kp_theta = {} must be < 0 (positive elevator pitches the nose down)",
                 t.kp_theta
-            )));
-        }
-        if t.kd_theta.is_nan() || t.kd_theta > 0.0 {
-            return Err(ModelError::new(format!(
-                "parameter kd_theta = {} s must be <= 0 (positive elevator pitches the nose down)",
-                t.kd_theta
             )));
         }
         if !(t.p_lim_min < 0.0 && t.p_lim_max > 0.0) {
@@ -538,29 +495,8 @@ impl Model for Aircraft {
 
     fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
         let p = self.p.clone();
-        // ---- parameters
-        for (n, v, u) in [
-            ("x0", p.x0, "m"),
-            ("y0", p.y0, "m"),
-            ("h0", p.h0, "m"),
-            ("chi0", p.chi0, "rad"),
-            ("wind_x", p.wind_x, "m/s"),
-            ("wind_y", p.wind_y, "m/s"),
-            ("wind_h", p.wind_h, "m/s"),
-            ("gust_t0", p.gust.t0, "s"),
-            ("gust_amp", p.gust.amp, "m/s"),
-            ("gust_dir", p.gust.dir, "rad"),
-            ("h_crash", p.h_crash, "m"),
-        ] {
-            check_finite(n, v, u)?;
-        }
-        for (n, v) in [
-            ("gust_t_up", p.gust.t_up),
-            ("gust_t_hold", p.gust.t_hold),
-            ("gust_t_down", p.gust.t_down),
-        ] {
-            check_nonneg(n, v, "s")?;
-        }
+        // ---- parameters: each has its declared range, checked by the layer when it is set
+        // (finite, and >= 0 for the gust's durations); what is left are the relations.
         if p.h0 <= p.h_crash {
             return Err(ModelError::new(format!(
                 "parameter h0 = {} m must be above h_crash = {} m",

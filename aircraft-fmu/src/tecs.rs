@@ -663,85 +663,98 @@ pub(crate) fn declare(t: &mut fmi2_export::VarTable<crate::Aircraft>) {
         fmi2_export::field!(p.tecs.clmb_max),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(50.0);
     t.parameter(
         "FW_T_SINK_MIN",
         "TECS sink rate at least thrust (windmilling propeller, about 4 m/s at 20 m/s)",
         fmi2_export::field!(p.tecs.sink_min),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(50.0);
     t.parameter(
         "FW_T_SINK_MAX",
         "TECS maximum sink rate",
         fmi2_export::field!(p.tecs.sink_max),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(50.0);
     t.parameter(
         "FW_T_ALT_TC",
         "TECS altitude time constant",
         fmi2_export::field!(p.tecs.alt_tc),
     )
     .unit("s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "FW_T_TAS_TC",
         "TECS speed time constant (applied to ground speed)",
         fmi2_export::field!(p.tecs.tas_tc),
     )
     .unit("s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "FW_T_HRATE_FF",
         "TECS height-rate feed-forward",
         fmi2_export::field!(p.tecs.hrate_ff),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 1.0);
     t.parameter(
         "FW_T_STE_R_TC",
         "TECS total energy rate estimate filter time constant",
         fmi2_export::field!(p.tecs.ste_r_tc),
     )
     .unit("s")
-    .positive();
+    .positive()
+    .max(10.0);
     t.parameter(
         "FW_T_SPD_R_TC",
         "Speed-rate estimate filter time constant (stands in for PX4's airspeed filter)",
         fmi2_export::field!(p.tecs.spd_r_tc),
     )
     .unit("s")
-    .positive();
+    .positive()
+    .max(10.0);
     t.parameter(
         "FW_T_THR_DAMP",
         "TECS thrust damping gain",
         fmi2_export::field!(p.tecs.thr_damp),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 10.0);
     t.parameter(
         "FW_T_I_GAIN_THR",
         "TECS thrust integrator gain",
         fmi2_export::field!(p.tecs.i_gain_thr),
     )
-    .unit("1/s");
+    .unit("1/s")
+    .range(0.0, 10.0);
     t.parameter(
         "FW_T_I_GAIN_PIT",
         "TECS pitch integrator gain",
         fmi2_export::field!(p.tecs.i_gain_pit),
     )
-    .unit("1/s");
+    .unit("1/s")
+    .range(0.0, 10.0);
     t.parameter(
         "FW_T_PTCH_DAMP",
         "TECS pitch damping gain",
         fmi2_export::field!(p.tecs.ptch_damp),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 10.0);
     t.parameter(
         "FW_T_SPDWEIGHT",
         "TECS speed weight (0 height only, 1 balanced, 2 speed only)",
         fmi2_export::field!(p.tecs.spdweight),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 2.0);
     t.parameter(
         "FL_PTCH_DAMP",
         "Flare: pitch damping gain on the height-rate error (replaces FW_T_PTCH_DAMP while flare is \
@@ -779,86 +792,99 @@ pub(crate) fn declare(t: &mut fmi2_export::VarTable<crate::Aircraft>) {
         "TECS energy balance rate feed-forward gain",
         fmi2_export::field!(p.tecs.seb_r_ff),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 10.0);
     t.parameter(
         "FW_T_VERT_ACC",
         "TECS vertical acceleration limit (pitch setpoint rate limit)",
         fmi2_export::field!(p.tecs.vert_acc),
     )
     .unit("m/s2")
-    .positive();
+    .positive()
+    .max(50.0);
     t.parameter(
         "FW_T_CLMB_R_SP",
         "Climb rate of the altitude reference",
         fmi2_export::field!(p.tecs.clmb_r_sp),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(50.0);
     t.parameter(
         "FW_T_SINK_R_SP",
         "Sink rate of the altitude reference",
         fmi2_export::field!(p.tecs.sink_r_sp),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(50.0);
     t.parameter(
         "FW_P_LIM_MIN",
         "Minimum pitch setpoint",
         fmi2_export::field!(p.tecs.p_lim_min),
     )
-    .unit("rad");
+    .unit("rad")
+    .range(-std::f64::consts::FRAC_PI_2, 0.0);
     t.parameter(
         "FW_P_LIM_MAX",
         "Maximum pitch setpoint",
         fmi2_export::field!(p.tecs.p_lim_max),
     )
-    .unit("rad");
+    .unit("rad")
+    .range(0.0, std::f64::consts::FRAC_PI_2);
     t.parameter(
         "FW_AIRSPD_MIN",
         "Minimum airspeed",
         fmi2_export::field!(p.tecs.airspd_min),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "FW_AIRSPD_MAX",
         "Maximum airspeed",
         fmi2_export::field!(p.tecs.airspd_max),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "FW_AIRSPD_TRIM",
         "Trim airspeed (sets the under-speed band, 15 %)",
         fmi2_export::field!(p.tecs.airspd_trim),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter(
         "FW_T_I_THR_MAX",
         "Bound of the TECS thrust integrator",
         fmi2_export::field!(p.tecs.i_thr_max),
     )
-    .unit("N");
+    .unit("N")
+    .range(0.0, 1e3);
     t.parameter(
         "kp_theta",
         "Pitch loop proportional gain (negative: positive elevator pitches down)",
         fmi2_export::field!(p.tecs.kp_theta),
     )
-    .unit("1");
+    .unit("1")
+    .range(-100.0, 0.0);
     t.parameter(
         "kd_theta",
         "Pitch loop rate gain",
         fmi2_export::field!(p.tecs.kd_theta),
     )
-    .unit("s");
+    .unit("s")
+    .range(-100.0, 0.0);
     t.parameter(
         "delta_e_max",
         "Elevator limit",
         fmi2_export::field!(p.tecs.de_max),
     )
     .unit("rad")
-    .positive();
+    .positive()
+    .max(1.0);
 }
 
 #[cfg(test)]

@@ -539,19 +539,22 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "Initial position along the runway",
         fmi2_export::field!(p.x0),
     )
-    .unit("m");
+    .unit("m")
+    .range(-1e6, 1e6);
     t.parameter(
         "y0",
         "Initial position towards y",
         fmi2_export::field!(p.y0),
     )
-    .unit("m");
+    .unit("m")
+    .range(-1e6, 1e6);
     t.parameter(
         "h0",
         "Initial height above the runway",
         fmi2_export::field!(p.h0),
     )
-    .unit("m");
+    .unit("m")
+    .range(0.0, 1e4);
     t.parameter(
         "V_k0",
         "Initial ground speed (trimmed level flight; the airspeed must lie in \
@@ -559,15 +562,18 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         fmi2_export::field!(p.v_k0),
     )
     .unit("m/s")
-    .positive();
+    .positive()
+    .max(100.0);
     t.parameter("chi0", "Initial course", fmi2_export::field!(p.chi0))
-        .unit("rad");
+        .unit("rad")
+        .range(-std::f64::consts::TAU, std::f64::consts::TAU);
     t.parameter(
         "h_crash",
         "Height below which the aircraft has hit the ground (the step ends with fmi2Discard)",
         fmi2_export::field!(p.h_crash),
     )
-    .unit("m");
+    .unit("m")
+    .range(-100.0, 100.0);
     // ---------------------------------------------------------------- parameters: airframe
     t.parameter(
         "mass",
@@ -575,65 +581,77 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         fmi2_export::field!(p.airframe.mass),
     )
     .unit("kg")
-    .positive();
+    .positive()
+    .max(1e3);
     t.parameter(
         "Jx",
         "Roll moment of inertia",
         fmi2_export::field!(p.airframe.jx),
     )
     .unit("kg.m2")
-    .positive();
+    .positive()
+    .max(1e4);
     t.parameter(
         "Jy",
         "Pitch moment of inertia",
         fmi2_export::field!(p.airframe.jy),
     )
     .unit("kg.m2")
-    .positive();
+    .positive()
+    .max(1e4);
     t.parameter(
         "Jz",
         "Yaw moment of inertia",
         fmi2_export::field!(p.airframe.jz),
     )
     .unit("kg.m2")
-    .positive();
+    .positive()
+    .max(1e4);
     t.parameter(
         "Jxz",
         "Product of inertia",
         fmi2_export::field!(p.airframe.jxz),
     )
-    .unit("kg.m2");
+    .unit("kg.m2")
+    .range(-1e4, 1e4);
     t.parameter("S_wing", "Wing area", fmi2_export::field!(p.airframe.s))
         .unit("m2")
-        .positive();
+        .positive()
+        .max(100.0);
     t.parameter("b", "Wing span", fmi2_export::field!(p.airframe.b))
         .unit("m")
-        .positive();
+        .positive()
+        .max(100.0);
     t.parameter(
         "c",
         "Mean aerodynamic chord",
         fmi2_export::field!(p.airframe.c),
     )
     .unit("m")
-    .positive();
+    .positive()
+    .max(10.0);
     t.parameter("rho", "Air density", fmi2_export::field!(p.airframe.rho))
         .unit("kg/m3")
-        .positive();
+        .positive()
+        .max(2.0);
     t.parameter("g", "Gravity", fmi2_export::field!(p.airframe.g))
         .unit("m/s2")
-        .positive();
+        .positive()
+        .max(20.0);
     t.parameter(
         "C_D_p",
         "Parasitic drag coefficient of the drag polar",
         fmi2_export::field!(p.airframe.c_d_p),
     )
-    .unit("1");
+    .unit("1")
+    .range(0.0, 1.0);
     t.parameter(
         "C_n_p",
         "Yaw moment due to roll rate",
         fmi2_export::field!(p.airframe.c_n_p),
     )
-    .unit("1");
+    .unit("1")
+    .range(-1.0, 1.0);
     // ---------------------------------------------------------------- parameters: wind
     wind::declare(t);
     ground_effect::declare(t);

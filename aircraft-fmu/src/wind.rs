@@ -484,20 +484,23 @@ pub(crate) fn declare_gust(t: &mut fmi2_export::VarTable<crate::Aircraft>) {
         "Start time of the 1-cosine gust",
         fmi2_export::field!(p.gust.t0),
     )
-    .unit("s");
+    .unit("s")
+    .range(0.0, 1e6);
     t.parameter(
         "gust_amp",
         "Amplitude of the 1-cosine gust (0 = off)",
         fmi2_export::field!(p.gust.amp),
     )
-    .unit("m/s");
+    .unit("m/s")
+    .range(-50.0, 50.0);
     t.parameter(
         "gust_dir",
         "Direction of the gust air motion, from the runway axis towards y (pi/2: crosswind to the \
         right)",
         fmi2_export::field!(p.gust.dir),
     )
-    .unit("rad");
+    .unit("rad")
+    .range(-std::f64::consts::TAU, std::f64::consts::TAU);
     t.parameter(
         "gust_t_up",
         "Ramp-up duration of the gust",
@@ -530,19 +533,22 @@ pub(crate) fn declare(t: &mut fmi2_export::VarTable<crate::Aircraft>) {
         "Steady wind (air velocity) along the runway",
         fmi2_export::field!(p.wind_x),
     )
-    .unit("m/s");
+    .unit("m/s")
+    .range(-50.0, 50.0);
     t.parameter(
         "wind_y",
         "Steady wind (air velocity) towards y",
         fmi2_export::field!(p.wind_y),
     )
-    .unit("m/s");
+    .unit("m/s")
+    .range(-50.0, 50.0);
     t.parameter(
         "wind_h",
         "Steady wind (air velocity) upwards",
         fmi2_export::field!(p.wind_h),
     )
-    .unit("m/s");
+    .unit("m/s")
+    .range(-50.0, 50.0);
     t.parameter(
         "turbulence",
         "Dryden turbulence (MIL-F-8785C low altitude): 0 none, 1 light, 2 moderate, 3 severe (W20 = \

@@ -19,8 +19,10 @@ fn try_init(params: &[(&str, f64)]) -> (Status, Inst) {
 
 #[test]
 fn bad_parameters_are_refused_at_initialization_naming_the_parameter() {
-    // `at_set`: a parameter declared positive (`src/variables.rs`) is refused already by fmi2SetReal
-    // (the layer) and keeps its value; the others are refused by the model at initialization.
+    // `at_set`: a value outside the parameter's declared range or positivity (`src/variables.rs`) is
+    // refused already by fmi2SetReal (the layer) and keeps its value; the others are refused by the
+    // model at initialization. (FW_T_THR_DAMP < 0, kp_theta > 0 and h0 < 0 moved from initialization
+    // to fmi2SetReal when their ranges were declared.)
     for (name, value, needle, at_set) in [
         ("mass", -1.0, "mass", true),
         ("mass", 0.0, "mass", true),
@@ -31,11 +33,12 @@ fn bad_parameters_are_refused_at_initialization_naming_the_parameter() {
         ("V_k0", 30.0, "V_k0", false),
         ("V_k0", 14.0, "V_k0", false),
         ("FW_T_TAS_TC", 0.0, "FW_T_TAS_TC", true),
-        ("FW_T_THR_DAMP", -0.5, "FW_T_THR_DAMP", false),
-        ("kp_theta", 3.0, "kp_theta", false),
+        ("FW_T_THR_DAMP", -0.5, "FW_T_THR_DAMP", true),
+        ("kp_theta", 3.0, "kp_theta", true),
+        ("kp_theta", 0.0, "kp_theta", false),
         ("kp_chi", -2.0, "kp_chi", true),
         ("FW_AIRSPD_MIN", 30.0, "FW_AIRSPD_MIN", false),
-        ("h0", -5.0, "h0", false),
+        ("h0", -5.0, "h0", true),
     ] {
         let mut inst = Inst::new("aircraft");
         let set = inst.set(name, value);

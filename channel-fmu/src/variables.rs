@@ -118,7 +118,8 @@ pub(crate) fn declare(t: &mut VarTable<Channel>) {
                 move |m, v| m.p.delay_step_time[i] = v,
             ),
         )
-        .unit("s");
+        .unit("s")
+        .range(-1e9, 1e9);
         t.parameter(
             dn,
             dd,
@@ -215,7 +216,8 @@ pub(crate) fn declare(t: &mut VarTable<Channel>) {
                 move |m, v| m.p.blackout_start[i] = v,
             ),
         )
-        .unit("s");
+        .unit("s")
+        .range(-1e9, 1e9);
         t.parameter(
             dn,
             dd,

@@ -70,6 +70,13 @@ pub fn do_step<M: Model>(inst: &mut Instance<M>, t: f64, h: f64) {
     );
 }
 
+/// One changed value of an input, for [`measured_feedthrough`].
+enum Probe {
+    Real(f64),
+    Boolean(bool),
+    Integer(i32),
+}
+
 /// The direct feedthrough of an initialized instance at its present communication point, measured:
 /// for each input, the outputs whose value changes when that input alone is changed, read at the same
 /// instant without a step (FMI 2.0 section 2.2.8: `ModelStructure/Outputs` dependencies are the
@@ -115,7 +122,7 @@ pub fn measured_feedthrough<M: Model>(
             continue;
         }
         let vr = [i as u32 + 1];
-        let probes: Vec<Box<dyn Fn(&mut Instance<M>) -> Status>> = match &v.kind {
+        let probes: Vec<Probe> = match &v.kind {
             Kind::Real { get, min, max, .. } => {
                 let u = get(inst.model());
                 let (lo, hi) = (
@@ -124,34 +131,26 @@ pub fn measured_feedthrough<M: Model>(
                 );
                 [(1e-3 * u.abs()).max(1e-3), (0.25 * u.abs()).max(1.0)]
                     .into_iter()
-                    .map(|d| {
-                        let w = if u + d <= hi { u + d } else { (u - d).max(lo) };
-                        Box::new(move |inst: &mut Instance<M>| inst.set_real(&vr, &[w]))
-                            as Box<dyn Fn(&mut Instance<M>) -> Status>
-                    })
+                    .map(|d| Probe::Real(if u + d <= hi { u + d } else { (u - d).max(lo) }))
                     .collect()
             }
-            Kind::Boolean { get, .. } => {
-                let b = !get(inst.model());
-                vec![Box::new(move |inst: &mut Instance<M>| {
-                    inst.set_boolean(&vr, &[b])
-                })]
-            }
+            Kind::Boolean { get, .. } => vec![Probe::Boolean(!get(inst.model()))],
             Kind::Integer { get, max, .. } => {
                 let k = get(inst.model());
-                let w = if max.is_none_or(|m| k < m) {
+                vec![Probe::Integer(if max.is_none_or(|m| k < m) {
                     k + 1
                 } else {
                     k - 1
-                };
-                vec![Box::new(move |inst: &mut Instance<M>| {
-                    inst.set_integer(&vr, &[w])
                 })]
             }
             Kind::Str { .. } => continue,
         };
         for probe in probes {
-            let s = probe(inst);
+            let s = match probe {
+                Probe::Real(w) => inst.set_real(&vr, &[w]),
+                Probe::Boolean(b) => inst.set_boolean(&vr, &[b]),
+                Probe::Integer(k) => inst.set_integer(&vr, &[k]),
+            };
             assert_eq!(s, Status::Ok, "probe {}: {:?}", v.name, log_tail(inst));
             refresh(inst);
             let after = read(inst);
