@@ -1,7 +1,8 @@
 //! Writing a `.fmu`: `modelDescription.xml` at the root, the shared library as
 //! `binaries/<platform>/<modelIdentifier>.<ext>` (`binaries/linux64/<modelIdentifier>.so` on this
 //! workspace's builds), the libraries of other platforms built elsewhere next to it, and
-//! `documentation/index.html` listing the variables.
+//! `documentation/`: `index.html` (the crate README rendered from Markdown, the variable table and
+//! the license) and the license texts.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -19,16 +20,47 @@ fn html_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// `documentation/index.html`: one table row per variable.
-pub fn documentation<M: Model>(meta: &Meta<M>) -> String {
+/// What an FMU's `documentation/` folder is made of besides the variable table: the crate README
+/// (Markdown) and the license texts, compiled into the crate's packaging tool (`src/main.rs`), so
+/// that the packaged documentation is the README of the same commit.
+#[derive(Debug, Clone, Copy)]
+pub struct Docs {
+    /// The crate's `README.md`.
+    pub readme: &'static str,
+    /// `(file name under documentation/, text)` of each license.
+    pub licenses: &'static [(&'static str, &'static str)],
+}
+
+/// The project's licenses (the crates declare `MIT OR Apache-2.0`), from the repository's top.
+pub const LICENSES: &[(&str, &str)] = &[
+    ("LICENSE-MIT.txt", include_str!("../../LICENSE-MIT")),
+    ("LICENSE-APACHE.txt", include_str!("../../LICENSE-APACHE")),
+];
+
+/// The README rendered to HTML (CommonMark with tables, by `pulldown-cmark`).
+fn markdown_to_html(md: &str) -> String {
+    let mut opts = pulldown_cmark::Options::empty();
+    opts.insert(pulldown_cmark::Options::ENABLE_TABLES);
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, pulldown_cmark::Parser::new_ext(md, opts));
+    html
+}
+
+/// `documentation/index.html`: the README, one table row per variable, the license.
+pub fn documentation<M: Model>(meta: &Meta<M>, docs: &Docs) -> String {
     let info = M::INFO;
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n");
     h.push_str(&format!("<title>{} FMU</title>\n", html_escape(info.name)));
     h.push_str("<style>body{font-family:sans-serif}table{border-collapse:collapse}td,th{border:1px solid #999;padding:2px 6px;text-align:left}</style>\n");
     h.push_str("</head><body>\n");
+    h.push_str(&markdown_to_html(docs.readme));
+    h.push_str(
+        "<p><em>Links to other files of the project (<code>../docs/</code>, source files) refer to \
+         its repository; this page is the crate README of the packaged version.</em></p>\n",
+    );
     h.push_str(&format!(
-        "<h1>{}</h1>\n<p>{}</p>\n<p>FMI 2.0 Co-Simulation, GUID <code>{}</code>. Default experiment: {} s to {} s, step {} s.</p>\n",
+        "<h1>{} model variables</h1>\n<p>{}</p>\n<p>FMI 2.0 Co-Simulation, GUID <code>{}</code>. Default experiment: {} s to {} s, step {} s.</p>\n",
         html_escape(info.name),
         html_escape(info.description),
         html_escape(&meta.guid),
@@ -91,7 +123,13 @@ pub fn documentation<M: Model>(meta: &Meta<M>) -> String {
             html_escape(v.description)
         ));
     }
-    h.push_str("</table>\n</body></html>\n");
+    h.push_str("</table>\n<h2>License</h2>\n<p>");
+    h.push_str(&html_escape(env!("CARGO_PKG_LICENSE")));
+    h.push_str(", at your option:");
+    for (name, _) in docs.licenses {
+        h.push_str(&format!(" <a href=\"{0}\">{0}</a>", html_escape(name)));
+    }
+    h.push_str(".</p>\n</body></html>\n");
     h
 }
 
@@ -184,7 +222,12 @@ pub fn other_platform_libraries(
 /// Write `out` (a `.fmu` zip) from the model's description and the built shared library `lib` (of the
 /// platform this crate is compiled for), adding the other platforms' libraries found in `other` (see
 /// [`other_platform_libraries`]).
-pub fn write_fmu<M: Model>(lib: &Path, out: &Path, other: Option<&Path>) -> Result<(), String> {
+pub fn write_fmu<M: Model>(
+    lib: &Path,
+    out: &Path,
+    other: Option<&Path>,
+    docs: &Docs,
+) -> Result<(), String> {
     let meta = Meta::<M>::new();
     let platform = native_platform()
         .ok_or_else(|| format!("no FMI 2.0 platform folder for {}", std::env::consts::OS))?;
@@ -221,9 +264,16 @@ pub fn write_fmu<M: Model>(lib: &Path, out: &Path, other: Option<&Path>) -> Resu
     );
     entries.push((
         "documentation/index.html".into(),
-        documentation(&meta).into_bytes(),
+        documentation(&meta, docs).into_bytes(),
         0o644,
     ));
+    for (name, text) in docs.licenses {
+        entries.push((
+            format!("documentation/{name}"),
+            text.as_bytes().to_vec(),
+            0o644,
+        ));
+    }
     for (name, data, mode) in entries {
         z.start_file(name.as_str(), opts.unix_permissions(mode))
             .map_err(|e| format!("zip: {e}"))?;

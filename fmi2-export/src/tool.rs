@@ -36,7 +36,7 @@ pub fn check<M: Model>(path: &std::path::Path) -> Result<(), String> {
 }
 
 /// Entry point of an FMU crate's tool binary.
-pub fn main<M: Model>() {
+pub fn main<M: Model>(docs: crate::package::Docs) {
     let args: Vec<String> = std::env::args().collect();
     let name = args.first().cloned().unwrap_or_else(|| "fmu-tool".into());
     match args.get(1).map(String::as_str) {
@@ -65,7 +65,7 @@ pub fn main<M: Model>() {
             let (Some(lib), Some(out)) = (lib, out) else {
                 usage(&name)
             };
-            if let Err(e) = crate::package::write_fmu::<M>(&lib, &out, other.as_deref()) {
+            if let Err(e) = crate::package::write_fmu::<M>(&lib, &out, other.as_deref(), &docs) {
                 eprintln!("{name}: {e}");
                 std::process::exit(1);
             }

@@ -218,6 +218,24 @@ fn base_unit(name: &str) -> Option<Vec<(&'static str, i32)>> {
     Some(u)
 }
 
+/// The `copyright` attribute of every model description.
+const COPYRIGHT: &str = "Copyright (c) 2026 The uav-ugv-landing developers";
+
+/// The release date of each version, the model descriptions' `generationDateAndTime`: fixed per
+/// version, so that a checked-in description (and its GUID, a hash of it) changes with the version
+/// and the interface, not with every build. A new version adds its line here; a test fails until it
+/// does.
+const RELEASES: &[(&str, &str)] = &[("0.1.0", "2026-12-18T00:00:00Z")];
+
+/// `generationDateAndTime` of `version` ([`RELEASES`]); a version without a line gets the epoch,
+/// which the release test refuses.
+fn release_date(version: &str) -> &'static str {
+    RELEASES
+        .iter()
+        .find(|r| r.0 == version)
+        .map_or("1970-01-01T00:00:00Z", |r| r.1)
+}
+
 /// The display units a unit defines, `(name, factor)` with `display = factor * value` (FMI 2.0
 /// section 2.2.2, `DisplayUnit`); the first is the default of a variable of that unit.
 pub(crate) fn display_units(unit: &str) -> &'static [(&'static str, f64)] {
@@ -328,8 +346,22 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
             ("modelName", info.name.into()),
             ("guid", guid.into()),
             ("description", info.description.into()),
+            ("author", env!("CARGO_PKG_AUTHORS").into()),
             ("version", env!("CARGO_PKG_VERSION").into()),
+            ("copyright", COPYRIGHT.into()),
+            (
+                "license",
+                concat!(
+                    env!("CARGO_PKG_LICENSE"),
+                    " (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)"
+                )
+                .into(),
+            ),
             ("generationTool", "fmi2-export (uav-ugv-landing)".into()),
+            (
+                "generationDateAndTime",
+                release_date(env!("CARGO_PKG_VERSION")).into(),
+            ),
             ("variableNamingConvention", "flat".into()),
             ("numberOfEventIndicators", "0".into()),
         ],
@@ -574,6 +606,19 @@ mod tests {
             "{e}"
         );
         assert_eq!(base_unit("J/kg"), Some(vec![("m", 2), ("s", -2)]));
+    }
+
+    #[test]
+    fn this_version_has_its_release_date() {
+        let v = env!("CARGO_PKG_VERSION");
+        assert!(
+            RELEASES.iter().any(|r| r.0 == v),
+            "version {v} has no line in RELEASES (fmi2-export/src/xml.rs): add its release date"
+        );
+        let d = release_date(v);
+        // xs:dateTime in UTC, as FMI 2.0 section 2.2.1 asks for generationDateAndTime.
+        assert_eq!(d.len(), 20);
+        assert!(d.ends_with('Z') && d.as_bytes()[10] == b'T', "{d}");
     }
 
     #[test]
