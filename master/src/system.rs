@@ -193,13 +193,15 @@ fn suggestion<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Stri
     }
 }
 
-fn convert_var(sv: &schema::ScalarVariable) -> Option<VarInfo> {
+fn convert_var(sv: &schema::ScalarVariable) -> VarInfo {
     let ty = match &sv.elem {
         schema::ScalarVariableElement::Real(_) => VarType::Real,
         schema::ScalarVariableElement::Integer(_) => VarType::Integer,
         schema::ScalarVariableElement::Boolean(_) => VarType::Boolean,
         schema::ScalarVariableElement::String => VarType::String,
-        schema::ScalarVariableElement::Enumeration => return None,
+        // FMI 2.0 section 2.2.7: an Enumeration's values are the integers of its type's items, read
+        // and written with fmi2GetInteger/fmi2SetInteger.
+        schema::ScalarVariableElement::Enumeration => VarType::Integer,
     };
     let causality = sv.causality.clone();
     let variability = sv.variability.unwrap_or_default();
@@ -215,7 +217,7 @@ fn convert_var(sv: &schema::ScalarVariable) -> Option<VarInfo> {
             _ => Initial::Calculated,
         },
     };
-    Some(VarInfo {
+    VarInfo {
         name: sv.name.clone(),
         vr: sv.value_reference,
         ty,
@@ -223,7 +225,7 @@ fn convert_var(sv: &schema::ScalarVariable) -> Option<VarInfo> {
         variability,
         initial,
         description: sv.description.clone().unwrap_or_default(),
-    })
+    }
 }
 
 fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
@@ -239,10 +241,9 @@ fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
     let mut vars = Vec::new();
     let mut by_name = HashMap::new();
     for sv in &md.model_variables.variables {
-        if let Some(v) = convert_var(sv) {
-            by_name.insert(v.name.clone(), vars.len());
-            vars.push(v);
-        }
+        let v = convert_var(sv);
+        by_name.insert(v.name.clone(), vars.len());
+        vars.push(v);
     }
     Ok(Model {
         source: source.to_string(),
@@ -718,28 +719,40 @@ mod tests {
         let p = convert_var(&mk(
             schema::Causality::Parameter,
             Some(schema::Variability::Fixed),
-        ))
-        .unwrap();
+        ));
         assert_eq!(p.initial, Initial::Exact);
         assert!(p.settable_at_start());
         assert!(!p.settable_while_running());
         let t = convert_var(&mk(
             schema::Causality::Parameter,
             Some(schema::Variability::Tunable),
-        ))
-        .unwrap();
+        ));
         assert!(t.settable_while_running());
-        let o = convert_var(&mk(schema::Causality::Output, None)).unwrap();
+        let o = convert_var(&mk(schema::Causality::Output, None));
         assert_eq!(o.initial, Initial::Calculated);
         assert!(!o.settable_at_start());
-        let i = convert_var(&mk(schema::Causality::Input, None)).unwrap();
+        let i = convert_var(&mk(schema::Causality::Input, None));
         assert_eq!(i.initial, Initial::None);
         assert!(i.settable_at_start() && i.settable_while_running());
         let c = convert_var(&mk(
             schema::Causality::CalculatedParameter,
             Some(schema::Variability::Fixed),
-        ))
-        .unwrap();
+        ));
         assert!(!c.settable_at_start());
+    }
+
+    #[test]
+    fn an_enumeration_is_an_integer_variable() {
+        let e = convert_var(&schema::ScalarVariable {
+            name: "mode".into(),
+            value_reference: 7,
+            causality: schema::Causality::Parameter,
+            variability: Some(schema::Variability::Fixed),
+            elem: schema::ScalarVariableElement::Enumeration,
+            ..Default::default()
+        });
+        assert_eq!(e.ty, VarType::Integer);
+        assert_eq!((e.name.as_str(), e.vr), ("mode", 7));
+        assert!(e.settable_at_start());
     }
 }
