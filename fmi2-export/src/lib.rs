@@ -33,6 +33,7 @@ pub mod xml;
 pub use instance::{Instance, LogRecord, Meta, Sink, Snapshot, Status};
 pub use log_category::LogCategory;
 pub use model::{
-    Causality, Initial, Model, ModelError, ModelInfo, StepOutcome, VarTable, Variability,
+    Causality, Enumeration, Initial, Model, ModelError, ModelInfo, StepOutcome, VarTable,
+    Variability,
 };
 pub use state_machine::{Function, LEGAL_STATES, State, States};

@@ -172,6 +172,9 @@ pub enum Kind<M> {
         start: Option<i32>,
         min: Option<i32>,
         max: Option<i32>,
+        /// Declared with [`Var::enumeration`]: a mode selector, an FMI `Enumeration` of this type
+        /// (still read and written with fmi2Get/SetInteger).
+        enumeration: Option<&'static Enumeration>,
     },
     Boolean {
         get: Getter<M, bool>,
@@ -237,6 +240,7 @@ impl VarValue for i32 {
             start: None,
             min: None,
             max: None,
+            enumeration: None,
         }
     }
 }
@@ -270,6 +274,18 @@ macro_rules! field {
     ($($f:ident).+) => {
         (|m: &_| m.$($f).+, |m: &mut _, v| m.$($f).+ = v)
     };
+}
+
+/// An enumeration type of mode selectors (FMI 2.0 `SimpleType` with an `Enumeration`): its items'
+/// values are their positions, 0, 1, ...
+#[derive(Debug)]
+pub struct Enumeration {
+    /// The type's name (`declaredType` of its variables).
+    pub name: &'static str,
+    /// One sentence on what it selects.
+    pub description: &'static str,
+    /// `(name, description)` of each item; the item's value is its index.
+    pub items: &'static [(&'static str, &'static str)],
 }
 
 /// One declared FMU variable.
@@ -399,6 +415,26 @@ impl<M> Var<M> {
         match &mut self.kind {
             Kind::Real { max, .. } => *max = Some(hi),
             _ => panic!("max on non-Real variable {}", self.name),
+        }
+        self
+    }
+
+    /// A mode selector: the Integer variable is of the enumeration type `e` (FMI 2.0 section 2.2.3,
+    /// `SimpleType`/`Enumeration`), its items numbered 0, 1, ... in order; the range is that of the
+    /// items (a value outside it is refused when set).
+    pub fn enumeration(&mut self, e: &'static Enumeration) -> &mut Self {
+        match &mut self.kind {
+            Kind::Integer {
+                min,
+                max,
+                enumeration,
+                ..
+            } => {
+                *min = Some(0);
+                *max = Some(e.items.len() as i32 - 1);
+                *enumeration = Some(e);
+            }
+            _ => panic!("enumeration on non-Integer variable {}", self.name),
         }
         self
     }

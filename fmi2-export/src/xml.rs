@@ -412,6 +412,41 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
     }
     x.close("UnitDefinitions");
 
+    // Enumeration types of the mode selectors, in order of first use.
+    let mut enums: Vec<&crate::model::Enumeration> = Vec::new();
+    for v in &t.vars {
+        if let Kind::Integer {
+            enumeration: Some(e),
+            ..
+        } = &v.kind
+            && !enums.iter().any(|d| d.name == e.name)
+        {
+            enums.push(e);
+        }
+    }
+    if !enums.is_empty() {
+        x.open("TypeDefinitions", &[], false);
+        for e in enums {
+            let a = [
+                ("name", e.name.into()),
+                ("description", e.description.into()),
+            ];
+            x.open("SimpleType", &a, false);
+            x.open("Enumeration", &[], false);
+            for (k, (name, desc)) in e.items.iter().enumerate() {
+                let a = [
+                    ("name", (*name).into()),
+                    ("value", k.to_string()),
+                    ("description", (*desc).into()),
+                ];
+                x.open("Item", &a, true);
+            }
+            x.close("Enumeration");
+            x.close("SimpleType");
+        }
+        x.close("TypeDefinitions");
+    }
+
     x.open("LogCategories", &[], false);
     for c in LogCategory::EVERY {
         let (name, desc) = (c.name(), c.description());
@@ -484,9 +519,16 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
                 x.open("Real", &a, true);
             }
             Kind::Integer {
-                start, min, max, ..
+                start,
+                min,
+                max,
+                enumeration,
+                ..
             } => {
                 let mut a: Vec<(&str, String)> = vec![];
+                if let Some(e) = enumeration {
+                    a.push(("declaredType", e.name.into()));
+                }
                 if let Some(m) = min {
                     a.push(("min", m.to_string()));
                 }
@@ -496,7 +538,12 @@ fn render<M: Model>(t: &VarTable<M>, guid: &str) -> String {
                 if let Some(s) = start {
                     a.push(("start", s.to_string()));
                 }
-                x.open("Integer", &a, true);
+                let element = if enumeration.is_some() {
+                    "Enumeration"
+                } else {
+                    "Integer"
+                };
+                x.open(element, &a, true);
             }
             Kind::Boolean { start, .. } => {
                 let a: Vec<(&str, String)> = start
