@@ -62,6 +62,8 @@ pub struct Simulation<'a> {
     recorder: Recorder,
     init_wall: f64,
     loop_wall: f64,
+    /// Why the run was stopped early ([`Simulation::stop_early`]).
+    interrupted: Option<String>,
     /// Notes that do not stop the run (printed by the CLI).
     pub warnings: Vec<String>,
 }
@@ -112,6 +114,7 @@ impl<'a> Simulation<'a> {
             recorder: Recorder::new(sys, record, opts.output_file.clone(), grid.h, decimation),
             init_wall: 0.0,
             loop_wall: 0.0,
+            interrupted: None,
             warnings,
             opts,
         })
@@ -358,6 +361,31 @@ impl<'a> Simulation<'a> {
         Ok(true)
     }
 
+    /// End a running simulation after the last step taken, as a stop condition would: the
+    /// observers see the end of the run (the recorder writes the row of this step), and
+    /// [`Simulation::finish`] gives the summary, with [`StopReason::Interrupted`] and `why`.
+    /// Nothing to do when the run has already ended.
+    pub fn stop_early(&mut self, why: &str) -> Result<()> {
+        if self.x.clock.phase != Phase::Running {
+            return Ok(());
+        }
+        let step = self.x.clock.step;
+        let t = self.grid.time_at(step);
+        let r = (|| {
+            for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
+                o.simulation_ending(&mut self.x, step, t)?;
+            }
+            Ok(())
+        })();
+        if r.is_err() {
+            self.abort();
+            return r;
+        }
+        self.x.clock.phase = Phase::Done;
+        self.interrupted = Some(why.to_string());
+        Ok(())
+    }
+
     /// After an error: keep what was recorded, terminate the instances that can be terminated.
     fn abort(&mut self) {
         self.x.clock.phase = Phase::Failed;
@@ -424,6 +452,9 @@ impl<'a> Simulation<'a> {
         }
         for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
             o.contribute(&mut summary);
+        }
+        if let Some(why) = &self.interrupted {
+            summary.stop_reason = StopReason::Interrupted(why.clone());
         }
         Ok(summary)
     }

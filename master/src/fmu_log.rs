@@ -15,7 +15,7 @@
 
 use std::cell::RefCell;
 use std::collections::VecDeque;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Lines kept per thread; older ones are dropped.
 const CAPACITY: usize = 32;
@@ -32,12 +32,19 @@ pub struct FmuLogLine {
 }
 
 struct FmuLogger {
-    echo: AtomicBool,
+    /// The most verbose level echoed to stderr, a `log::LevelFilter` as usize (0: none).
+    echo: AtomicUsize,
 }
 
 static LOGGER: FmuLogger = FmuLogger {
-    echo: AtomicBool::new(false),
+    echo: AtomicUsize::new(0),
 };
+
+fn filter_from_usize(n: usize) -> log::LevelFilter {
+    log::LevelFilter::iter()
+        .nth(n)
+        .unwrap_or(log::LevelFilter::Trace)
+}
 
 thread_local! {
     static LINES: RefCell<VecDeque<FmuLogLine>> = const { RefCell::new(VecDeque::new()) };
@@ -62,7 +69,7 @@ impl log::Log for FmuLogger {
             level: r.level(),
             message: r.args().to_string(),
         };
-        if self.echo.load(Ordering::Relaxed) {
+        if line.level <= filter_from_usize(self.echo.load(Ordering::Relaxed)) {
             eprintln!(
                 "landing-master: FMU log [{}] {}: {}",
                 line.instance, line.level, line.message
@@ -91,7 +98,17 @@ fn is_installed() -> bool {
 /// to stderr. Returns false when another logger is already installed (the lines then go there,
 /// and errors carry no FMU lines). Calling it again only changes `echo`.
 pub fn install(echo: bool) -> bool {
-    LOGGER.echo.store(echo, Ordering::Relaxed);
+    install_with_echo(if echo {
+        log::LevelFilter::Trace
+    } else {
+        log::LevelFilter::Off
+    })
+}
+
+/// [`install`], echoing to stderr the FMU lines at `echo` or more severe (`Off`: none; `Trace`:
+/// every line, also those of fmi2Discard).
+pub fn install_with_echo(echo: log::LevelFilter) -> bool {
+    LOGGER.echo.store(echo as usize, Ordering::Relaxed);
     if log::set_logger(&LOGGER).is_ok() {
         // The FMU lines bypass the level filter (the fmi crate calls the logger directly); this
         // limits the fmi crate's own debug/trace macros, which are ignored anyway.

@@ -14,6 +14,9 @@ pub enum StopReason {
     StopTime,
     /// One or more `--stop-when` conditions held after a step.
     Condition,
+    /// The run was stopped early by its user ([`crate::Simulation::stop_early`], such as the CLI's
+    /// `--timeout`); the text says why.
+    Interrupted(String),
 }
 
 /// A stop condition that fired.
@@ -100,6 +103,10 @@ impl Summary {
             }
             domain.insert(r.name.clone(), serde_json::Value::Object(m));
         }
+        let interrupted = match &self.stop_reason {
+            StopReason::Interrupted(why) => Some(why.clone()),
+            _ => None,
+        };
         serde_json::json!({
             "system": self.system,
             "algorithm": self.algorithm,
@@ -113,7 +120,9 @@ impl Summary {
             "stop_reason": match self.stop_reason {
                 StopReason::StopTime => "stop_time",
                 StopReason::Condition => "condition",
+                StopReason::Interrupted(_) => "interrupted",
             },
+            "interrupted": interrupted,
             "fired": self.fired.iter().map(|f| serde_json::json!({
                 "condition": f.condition, "time": num(f.time), "step": f.step
             })).collect::<Vec<_>>(),
@@ -151,7 +160,7 @@ impl fmt::Display for Summary {
                 ""
             }
         )?;
-        match self.stop_reason {
+        match &self.stop_reason {
             StopReason::StopTime => writeln!(
                 f,
                 "stop reason       stop time {} s reached",
@@ -168,6 +177,11 @@ impl fmt::Display for Summary {
                     )?;
                 }
             }
+            StopReason::Interrupted(why) => writeln!(
+                f,
+                "stop reason       interrupted at t = {} s: {why}",
+                fmt_g(self.end_time)
+            )?,
         }
         writeln!(f, "steps             {}", self.steps)?;
         if self.events_applied > 0 {

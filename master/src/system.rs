@@ -40,6 +40,10 @@ pub struct VarInfo {
     pub variability: Variability,
     pub initial: Initial,
     pub description: String,
+    /// The `unit` of a Real or Integer (its own, else its declared type's); "" when none.
+    pub unit: String,
+    /// The model description's start value, as written there; `None` when it has none.
+    pub start: Option<String>,
 }
 
 impl VarInfo {
@@ -215,6 +219,12 @@ fn convert_var(sv: &schema::ScalarVariable) -> Option<VarInfo> {
             _ => Initial::Calculated,
         },
     };
+    let start = match &sv.elem {
+        schema::ScalarVariableElement::Real(r) => r.start.map(|x| x.to_string()),
+        schema::ScalarVariableElement::Integer(i) => i.start.map(|x| x.to_string()),
+        schema::ScalarVariableElement::Boolean(b) => b.start.map(|x| x.to_string()),
+        _ => None,
+    };
     Some(VarInfo {
         name: sv.name.clone(),
         vr: sv.value_reference,
@@ -223,10 +233,64 @@ fn convert_var(sv: &schema::ScalarVariable) -> Option<VarInfo> {
         variability,
         initial,
         description: sv.description.clone().unwrap_or_default(),
+        unit: String::new(),
+        start,
     })
 }
 
+/// The `unit` of every Real and Integer variable of the FMU's modelDescription.xml by name (the
+/// `fmi` crate's schema does not read it): the variable's own, else that of its declared type. An
+/// FMU whose description cannot be read here gives none (its import reports the problem).
+fn variable_units(fmu: &[u8]) -> HashMap<String, String> {
+    let mut units = HashMap::new();
+    let Ok(mut zip) = zip::ZipArchive::new(Cursor::new(fmu)) else {
+        return units;
+    };
+    let mut text = String::new();
+    let Ok(mut f) = zip.by_name("modelDescription.xml") else {
+        return units;
+    };
+    if std::io::Read::read_to_string(&mut f, &mut text).is_err() {
+        return units;
+    }
+    let Ok(root) = crate::xml::parse(&text, "modelDescription.xml") else {
+        return units;
+    };
+    let typed = |e: &crate::xml::Element| {
+        e.children
+            .iter()
+            .find(|c| c.local == "Real" || c.local == "Integer")
+            .map(|c| {
+                (
+                    c.attr("unit").map(str::to_string),
+                    c.attr("declaredType").map(str::to_string),
+                )
+            })
+    };
+    let mut type_units = HashMap::new();
+    if let Some(td) = root.child("TypeDefinitions") {
+        for t in td.children_named("SimpleType") {
+            if let (Some(name), Some((Some(u), _))) = (t.attr("name"), typed(t)) {
+                type_units.insert(name.to_string(), u);
+            }
+        }
+    }
+    if let Some(mv) = root.child("ModelVariables") {
+        for v in mv.children_named("ScalarVariable") {
+            let (Some(name), Some((unit, declared))) = (v.attr("name"), typed(v)) else {
+                continue;
+            };
+            let unit = unit.or_else(|| declared.and_then(|d| type_units.get(&d).cloned()));
+            if let Some(u) = unit {
+                units.insert(name.to_string(), u);
+            }
+        }
+    }
+    units
+}
+
 fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
+    let units = variable_units(&bytes);
     let import: Fmi2Import = fmi::import::new(Cursor::new(bytes))
         .map_err(|e| Error::fmu(format!("cannot import the FMU {label}: {e}")))?;
     let md = import.model_description();
@@ -239,7 +303,8 @@ fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
     let mut vars = Vec::new();
     let mut by_name = HashMap::new();
     for sv in &md.model_variables.variables {
-        if let Some(v) = convert_var(sv) {
+        if let Some(mut v) = convert_var(sv) {
+            v.unit = units.get(&v.name).cloned().unwrap_or_default();
             by_name.insert(v.name.clone(), vars.len());
             vars.push(v);
         }
