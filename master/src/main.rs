@@ -1,67 +1,196 @@
-//! `landing-master SYSTEM [flags]`: the command line over the `landing_master` library.
+//! `landing-master [run] SYSTEM [flags]` and `landing-master inspect SYSTEM`: the command line over
+//! the `landing_master` library. The flags are declared with clap (derive), and the help text is
+//! generated from these declarations.
 
 #![deny(unsafe_code)]
 
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::time::{Duration, Instant};
 
+use clap::error::{ContextKind, ContextValue, ErrorKind as ClapErrorKind};
+use clap::{ArgAction, Args, Parser, Subcommand};
+use landing_master::summary::fmt_g;
 use landing_master::{Algorithm, Error, ErrorKind, Options, Simulation, System};
 
-const HELP: &str = "\
-landing-master: fixed-step co-simulation of an SSP 1.0 system of FMI 2.0 Co-Simulation FMUs
+/// Exit status of a run stopped by `--timeout`.
+const EXIT_TIMEOUT: u8 = 3;
 
-USAGE:
-    landing-master SYSTEM [FLAGS]
-
+const AFTER_HELP: &str = "\
 SYSTEM is a .ssp archive (SystemStructure.ssd at its root, FMUs under resources/), a folder
 containing SystemStructure.ssd, or an .ssd file (its sources are relative to its folder).
 
-FLAGS:
-    --start-time T          start time, s (default: SSD DefaultExperiment startTime, else 0)
-    --stop-time T           stop time, s (default: SSD DefaultExperiment stopTime)
-    --step-size H           communication step, s (default: the SSD's osp:FixedStepAlgorithm
-                            baseStepSize, else the smallest FMU DefaultExperiment stepSize,
-                            else 0.01)
-    --algorithm A           gauss-seidel (default) or jacobi (every connection lagged one step,
-                            like libcosim and FMPy)
-    --order a,b,c           Gauss-Seidel stepping order, every instance once. Default: the SSD's
-                            stepping-order annotation (org.uav-ugv-landing.stepping-order), else
-                            derived from the connections. The summary says which order ran
-    --ssv FILE              apply a parameter set (.ssv, names instance.variable) after the SSD's
-                            parameter bindings; repeatable, later files win
-    --set INST.VAR=VALUE    set a start value, applied last; repeatable. Real, Integer,
-                            Boolean (true/false/1/0) or String, as the model description says
-    --stop-when COND        stop after the step at which COND holds: INST.FLAG (a Boolean is
-                            true) or INST.VAR OP VALUE with OP one of > < >= <= == !=;
-                            repeatable, any one stops the run
-    --scenario FILE         timed events, libcosim JSON scenario format:
-                            {\"events\":[{\"time\":30,\"model\":\"tdpa_a\",\"variable\":\"tdpa_on\",
-                              \"action\":\"override\",\"value\":true}]}
-                            actions: override, bias, reset
-    --output-file FILE      write results as CSV (time, then instance.variable columns); the row
-                            at time t holds the values after the step that ends at t
-    --record INST.VAR       record this variable (INST.* for every output of INST); repeatable.
-                            Default with --output-file: every output of every instance
-    --record-all-outputs    record every output of every instance
-    --decimation N          write every Nth step (plus the first and the last row); default 1
-    --summary-json FILE     write the summary (or the error) as JSON
-    -v, --verbose           print the stepping order, lagged connections, start values,
-                            scenario events and the FMUs' log lines to stderr
-    -h, --help              this text
-    --version               the version
-
 EXIT STATUS: 0 when the run completed (stop time or stop condition), 1 on an error of the system
-or an FMU, 2 on a usage error.
+or an FMU, 2 on a usage error, 3 when --timeout stopped the run (the rows recorded so far are in
+the CSV, the summary is printed and written).
 
-EXAMPLE:
+EXAMPLES:
     landing-master fmus/Landing.ssp --stop-time 120 --stop-when ugv.landed --stop-when ugv.crashed \\
         --output-file landing.csv --decimation 10 --summary-json summary.json
+    landing-master inspect fmus/Landing.ssp
 ";
 
+/// landing-master: fixed-step co-simulation of an SSP 1.0 system of FMI 2.0 Co-Simulation FMUs
+#[derive(Parser, Debug)]
+#[command(
+    name = "landing-master",
+    version,
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    disable_help_subcommand = true,
+    disable_help_flag = true,
+    args_override_self = true,
+    after_long_help = AFTER_HELP,
+    after_help = AFTER_HELP,
+    override_usage = "landing-master SYSTEM [FLAGS]\n       landing-master run SYSTEM [FLAGS]\n       landing-master inspect SYSTEM"
+)]
 struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run SYSTEM (the same as without a subcommand)
+    #[command(disable_help_flag = true, args_override_self = true, after_long_help = AFTER_HELP)]
+    Run(Box<RunArgs>),
+    /// Print the instances, connectors, parameters, connections and the stepping order of SYSTEM
+    #[command(disable_help_flag = true)]
+    Inspect(InspectArgs),
+}
+
+#[derive(Args, Debug)]
+struct InspectArgs {
+    /// The system: a .ssp archive, a folder containing SystemStructure.ssd, or an .ssd file
+    #[arg(value_name = "SYSTEM")]
+    system: Option<PathBuf>,
+    /// This text
+    #[arg(short, long, action = ArgAction::HelpLong)]
+    help: Option<bool>,
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// The system: a .ssp archive, a folder containing SystemStructure.ssd, or an .ssd file
+    #[arg(value_name = "SYSTEM")]
+    system: Option<PathBuf>,
+    /// Start time, s (default: SSD DefaultExperiment startTime, else 0)
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    start_time: Option<String>,
+    /// Stop time, s (default: SSD DefaultExperiment stopTime)
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    stop_time: Option<String>,
+    /// Communication step, s (default: the SSD's osp:FixedStepAlgorithm baseStepSize, else the
+    /// smallest FMU DefaultExperiment stepSize, else 0.01)
+    #[arg(long, value_name = "H", allow_hyphen_values = true)]
+    step_size: Option<String>,
+    /// gauss-seidel (default) or jacobi (every connection lagged one step, like libcosim and
+    /// FMPy)
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
+    algorithm: Option<String>,
+    /// Gauss-Seidel stepping order, every instance once. Default: the SSD's stepping-order
+    /// annotation (org.uav-ugv-landing.stepping-order), else derived from the connections. The
+    /// summary says which order ran
+    #[arg(long, value_name = "a,b,c", allow_hyphen_values = true)]
+    order: Option<String>,
+    /// Apply a parameter set (.ssv, names instance.variable) after the SSD's parameter bindings;
+    /// repeatable, later files win
+    #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
+    ssv: Vec<PathBuf>,
+    /// Set a start value, applied last; repeatable. Real, Integer, Boolean (true/false/1/0) or
+    /// String, as the model description says
+    #[arg(long, value_name = "INST.VAR=VALUE", allow_hyphen_values = true)]
+    set: Vec<String>,
+    /// Stop after the step at which COND holds: INST.FLAG (a Boolean is true) or INST.VAR OP
+    /// VALUE with OP one of > < >= <= == !=; repeatable, any one stops the run
+    #[arg(long, value_name = "COND", allow_hyphen_values = true)]
+    stop_when: Vec<String>,
+    /// Timed events, libcosim JSON scenario format:
+    /// {"events":[{"time":30,"model":"tdpa_a","variable":"tdpa_on","action":"override","value":true}]};
+    /// actions: override, bias, reset
+    #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
+    scenario: Option<PathBuf>,
+    /// Write results as CSV (time, then instance.variable columns); the row at time t holds the
+    /// values after the step that ends at t
+    #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
+    output_file: Option<PathBuf>,
+    /// Record this variable (INST.* for every output of INST); repeatable. Default with
+    /// --output-file: every output of every instance
+    #[arg(long, value_name = "INST.VAR", allow_hyphen_values = true)]
+    record: Vec<String>,
+    /// Record every output of every instance
+    #[arg(long)]
+    record_all_outputs: bool,
+    /// Write every Nth step (plus the first and the last row); default 1
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    decimation: Option<String>,
+    /// Write the summary (or the error) as JSON
+    #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
+    summary_json: Option<PathBuf>,
+    /// Wall-clock limit of the run, s: when it is reached (checked after every step), the run
+    /// stops after that step, the rows recorded so far are written, the summary is printed and
+    /// written, and landing-master exits with status 3
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
+    timeout: Option<String>,
+    /// A progress line on stderr (simulated time / stop time, rate, ETA) for a run longer than
+    /// a second, updated at most 4 times a second. Default: when stderr is a terminal
+    #[arg(long, overrides_with = "no_progress")]
+    progress: bool,
+    /// No progress line
+    #[arg(long, overrides_with = "progress")]
+    no_progress: bool,
+    /// What is printed to stderr: error (errors only), warning (default: and the master's
+    /// warnings), info (and the stepping order, lagged connections, start values, scenario
+    /// events and the FMUs' log lines of status OK, Warning, Error and Fatal), debug (and the
+    /// FMUs' fmi2Discard lines)
+    #[arg(long, value_name = "LEVEL", value_parser = ["error", "warning", "info", "debug"])]
+    log_level: Option<String>,
+    /// The same as --log-level debug (when --log-level is not given)
+    #[arg(short, long)]
+    verbose: bool,
+    /// This text
+    #[arg(short, long, action = ArgAction::HelpLong)]
+    help: Option<bool>,
+}
+
+/// `--log-level`, least to most verbose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum LogLevel {
+    Error,
+    Warning,
+    Info,
+    Debug,
+}
+
+impl LogLevel {
+    /// The FMU log lines echoed at this level (the `fmi` crate maps fmi2Discard to Trace).
+    fn fmu_echo(self) -> log::LevelFilter {
+        match self {
+            LogLevel::Error | LogLevel::Warning => log::LevelFilter::Off,
+            LogLevel::Info => log::LevelFilter::Info,
+            LogLevel::Debug => log::LevelFilter::Trace,
+        }
+    }
+}
+
+/// A resolved run.
+struct RunCli {
     system: PathBuf,
     options: Options,
     summary_json: Option<PathBuf>,
+    timeout: Option<Duration>,
+    progress: bool,
+    log_level: LogLevel,
+}
+
+enum Parsed {
+    /// --help / --version, already printed.
+    Done,
+    Run(Box<RunCli>),
+    Inspect(PathBuf),
 }
 
 fn parse_f64(flag: &str, v: &str) -> Result<f64, Error> {
@@ -72,105 +201,158 @@ fn parse_f64(flag: &str, v: &str) -> Result<f64, Error> {
         .ok_or_else(|| Error::usage(format!("{flag}: '{v}' is not a number")))
 }
 
-/// `Ok(None)` for --help / --version (already printed).
-fn parse_args(args: Vec<String>) -> Result<Option<Cli>, Error> {
-    let mut o = Options::default();
-    let mut system = None;
-    let mut summary_json = None;
-    let mut it = args.into_iter();
-    while let Some(arg) = it.next() {
-        let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) if f.starts_with("--") => (f.to_string(), Some(v.to_string())),
-            _ => (arg.clone(), None),
-        };
-        let takes_value = matches!(
-            flag.as_str(),
-            "--start-time"
-                | "--stop-time"
-                | "--step-size"
-                | "--algorithm"
-                | "--order"
-                | "--ssv"
-                | "--set"
-                | "--stop-when"
-                | "--scenario"
-                | "--output-file"
-                | "--record"
-                | "--decimation"
-                | "--summary-json"
-        );
-        let value = if takes_value {
-            match inline {
-                Some(v) => v,
-                None => it
-                    .next()
-                    .ok_or_else(|| Error::usage(format!("{flag} needs a value")))?,
-            }
-        } else {
-            if inline.is_some() {
-                return Err(Error::usage(format!("{flag} takes no value")));
-            }
-            String::new()
-        };
-        match flag.as_str() {
-            "-h" | "--help" => {
-                print!("{HELP}");
-                return Ok(None);
-            }
-            "--version" => {
-                println!("landing-master {}", env!("CARGO_PKG_VERSION"));
-                return Ok(None);
-            }
-            "--start-time" => o.start_time = Some(parse_f64(&flag, &value)?),
-            "--stop-time" => o.stop_time = Some(parse_f64(&flag, &value)?),
-            "--step-size" => o.step_size = Some(parse_f64(&flag, &value)?),
-            "--algorithm" => o.algorithm = Algorithm::parse(&value)?,
-            "--order" => o.order = Some(value.split(',').map(|s| s.trim().to_string()).collect()),
-            "--ssv" => o.ssv_files.push(PathBuf::from(value)),
-            "--set" => o.sets.push(value),
-            "--stop-when" => o.stop_when.push(value),
-            "--scenario" => o.scenario = Some(PathBuf::from(value)),
-            "--output-file" => o.output_file = Some(PathBuf::from(value)),
-            "--record" => o.record.push(value),
-            "--record-all-outputs" => o.record_all_outputs = true,
-            "--decimation" => {
-                o.decimation = value
-                    .trim()
-                    .parse::<u64>()
-                    .ok()
-                    .filter(|n| *n >= 1)
-                    .ok_or_else(|| {
-                        Error::usage(format!("--decimation: '{value}' is not an integer >= 1"))
-                    })?
-            }
-            "--summary-json" => summary_json = Some(PathBuf::from(value)),
-            "-v" | "--verbose" => o.verbose = true,
-            f if f.starts_with('-') && f.len() > 1 => {
-                return Err(Error::usage(format!(
-                    "unknown flag '{f}' (see landing-master --help)"
-                )));
-            }
-            _ => {
-                if system.is_some() {
-                    return Err(Error::usage(format!(
-                        "a second SYSTEM argument '{arg}' (give one .ssp, folder or .ssd)"
-                    )));
-                }
-                system = Some(PathBuf::from(arg));
-            }
-        }
+fn context(e: &clap::Error, k: ContextKind) -> Option<String> {
+    match e.get(k)? {
+        ContextValue::String(s) => Some(s.clone()),
+        ContextValue::Strings(v) => Some(v.join(", ")),
+        other => Some(other.to_string()),
     }
-    let system = system.ok_or_else(|| {
+}
+
+/// A clap error as the one-line usage error it stands for.
+fn usage_error(e: &clap::Error) -> Error {
+    // "--stop-time <T>" -> "--stop-time".
+    let flag = context(e, ContextKind::InvalidArg)
+        .map(|a| a.split([' ', '=']).next().unwrap_or_default().to_string());
+    let msg = match (e.kind(), flag) {
+        (ClapErrorKind::UnknownArgument, Some(a)) if a.starts_with('-') => {
+            format!("unknown flag '{a}' (see landing-master --help)")
+        }
+        (ClapErrorKind::UnknownArgument, Some(a)) => {
+            format!("a second SYSTEM argument '{a}' (give one .ssp, folder or .ssd)")
+        }
+        // `SYSTEM SYSTEM2`: clap takes the second word for a subcommand.
+        (ClapErrorKind::ArgumentConflict, _)
+            if context(e, ContextKind::InvalidSubcommand).is_some() =>
+        {
+            format!(
+                "a second SYSTEM argument '{}' (give one .ssp, folder or .ssd)",
+                context(e, ContextKind::InvalidSubcommand).unwrap_or_default()
+            )
+        }
+        (ClapErrorKind::InvalidValue, Some(f)) => match context(e, ContextKind::InvalidValue) {
+            Some(v) if !v.is_empty() => format!(
+                "{f}: unknown value '{v}' (known: {})",
+                context(e, ContextKind::ValidValue).unwrap_or_default()
+            ),
+            _ => format!("{f} needs a value"),
+        },
+        (ClapErrorKind::TooManyValues, Some(f)) => {
+            format!("{f} takes no value")
+        }
+        _ => {
+            let text = e.render().to_string();
+            let line = text.lines().next().unwrap_or("bad arguments").trim();
+            format!(
+                "{} (see landing-master --help)",
+                line.strip_prefix("error: ").unwrap_or(line)
+            )
+        }
+    };
+    Error::usage(msg)
+}
+
+fn resolve_run(a: RunArgs) -> Result<RunCli, Error> {
+    let system = a.system.ok_or_else(|| {
         Error::usage("no SYSTEM given (usage: landing-master SYSTEM [FLAGS]; see --help)")
     })?;
+    let num = |flag: &str, v: &Option<String>| v.as_ref().map(|v| parse_f64(flag, v)).transpose();
+    let mut o = Options {
+        start_time: num("--start-time", &a.start_time)?,
+        stop_time: num("--stop-time", &a.stop_time)?,
+        step_size: num("--step-size", &a.step_size)?,
+        ..Options::default()
+    };
+    if let Some(alg) = &a.algorithm {
+        o.algorithm = Algorithm::parse(alg)?;
+    }
+    o.order = a
+        .order
+        .map(|v| v.split(',').map(|s| s.trim().to_string()).collect());
+    o.ssv_files = a.ssv;
+    o.sets = a.set;
+    o.stop_when = a.stop_when;
+    o.scenario = a.scenario;
+    o.output_file = a.output_file;
+    o.record = a.record;
+    o.record_all_outputs = a.record_all_outputs;
+    if let Some(value) = &a.decimation {
+        o.decimation = value
+            .trim()
+            .parse::<u64>()
+            .ok()
+            .filter(|n| *n >= 1)
+            .ok_or_else(|| {
+                Error::usage(format!("--decimation: '{value}' is not an integer >= 1"))
+            })?;
+    }
     if o.output_file.is_some() && o.record.is_empty() {
         o.record_all_outputs = true;
     }
-    Ok(Some(Cli {
+    let timeout = match &a.timeout {
+        None => None,
+        Some(v) => {
+            let s = parse_f64("--timeout", v)?;
+            if s <= 0.0 {
+                return Err(Error::usage(format!(
+                    "--timeout: '{v}' is not a positive number of seconds"
+                )));
+            }
+            Some(Duration::from_secs_f64(s))
+        }
+    };
+    let log_level = match a.log_level.as_deref() {
+        Some("error") => LogLevel::Error,
+        Some("warning") => LogLevel::Warning,
+        Some("info") => LogLevel::Info,
+        Some("debug") => LogLevel::Debug,
+        Some(other) => {
+            return Err(Error::usage(format!(
+                "--log-level: unknown level '{other}'"
+            )));
+        }
+        None if a.verbose => LogLevel::Debug,
+        None => LogLevel::Warning,
+    };
+    o.verbose = log_level >= LogLevel::Info;
+    let progress = if a.progress {
+        true
+    } else if a.no_progress {
+        false
+    } else {
+        std::io::stderr().is_terminal()
+    };
+    Ok(RunCli {
         system,
         options: o,
-        summary_json,
-    }))
+        summary_json: a.summary_json,
+        timeout,
+        progress,
+        log_level,
+    })
+}
+
+fn parse_args(args: Vec<String>) -> Result<Parsed, Error> {
+    let argv = std::iter::once("landing-master".to_string()).chain(args);
+    let cli = match Cli::try_parse_from(argv) {
+        Ok(c) => c,
+        Err(e) => {
+            return match e.kind() {
+                ClapErrorKind::DisplayHelp | ClapErrorKind::DisplayVersion => {
+                    let _ = e.print();
+                    Ok(Parsed::Done)
+                }
+                _ => Err(usage_error(&e)),
+            };
+        }
+    };
+    match cli.command {
+        None => Ok(Parsed::Run(Box::new(resolve_run(cli.run)?))),
+        Some(Command::Run(a)) => Ok(Parsed::Run(Box::new(resolve_run(*a)?))),
+        Some(Command::Inspect(a)) => a.system.map(Parsed::Inspect).ok_or_else(|| {
+            Error::usage("no SYSTEM given (usage: landing-master inspect SYSTEM; see --help)")
+        }),
+    }
 }
 
 fn write_json(path: &PathBuf, v: &serde_json::Value) -> Result<(), Error> {
@@ -179,20 +361,120 @@ fn write_json(path: &PathBuf, v: &serde_json::Value) -> Result<(), Error> {
         .map_err(|e| Error::io(format!("cannot write {}", path.display()), &e))
 }
 
-fn run(cli: &Cli) -> Result<(), Error> {
+/// The progress line on stderr: shown once the run has taken a second, redrawn at most 4 times a
+/// second; on a terminal one line rewritten in place, else one line per update.
+struct Progress {
+    enabled: bool,
+    tty: bool,
+    start: Instant,
+    last: Option<Instant>,
+    shown: bool,
+}
+
+impl Progress {
+    const DELAY: Duration = Duration::from_secs(1);
+    const PERIOD: Duration = Duration::from_millis(250);
+
+    fn new(enabled: bool, start: Instant) -> Progress {
+        Progress {
+            enabled,
+            tty: std::io::stderr().is_terminal(),
+            start,
+            last: None,
+            shown: false,
+        }
+    }
+
+    fn update(&mut self, sim: &Simulation) {
+        if !self.enabled {
+            return;
+        }
+        let now = Instant::now();
+        let wall = now - self.start;
+        if wall < Self::DELAY || self.last.is_some_and(|l| now - l < Self::PERIOD) {
+            return;
+        }
+        self.last = Some(now);
+        let (t0, t1, t) = (sim.start_time(), sim.stop_time(), sim.time());
+        let rate = (t - t0) / wall.as_secs_f64();
+        let eta = if rate > 0.0 {
+            format!("{:.0} s", (t1 - t) / rate)
+        } else {
+            "?".to_string()
+        };
+        let line = format!(
+            "landing-master: t = {} / {} s ({:.0}%), {}x real time, ETA {eta}",
+            fmt_g(t),
+            fmt_g(t1),
+            if t1 > t0 {
+                100.0 * (t - t0) / (t1 - t0)
+            } else {
+                100.0
+            },
+            fmt_g(rate),
+        );
+        let mut err = std::io::stderr().lock();
+        let _ = if self.tty {
+            write!(err, "\r{line}\x1b[K")
+        } else {
+            writeln!(err, "{line}")
+        };
+        let _ = err.flush();
+        self.shown = true;
+    }
+
+    /// End the line in place (a terminal) before anything else is printed.
+    fn finish(&mut self) {
+        if self.shown && self.tty {
+            eprintln!();
+        }
+        self.shown = false;
+    }
+}
+
+/// Initialize and step to the end, or until the wall-clock limit; `Ok(true)` when the limit
+/// stopped the run.
+fn step_all(sim: &mut Simulation, cli: &RunCli, start: Instant) -> Result<bool, Error> {
+    let mut progress = Progress::new(cli.progress, start);
+    let over = |limit: Option<Duration>| limit.is_some_and(|l| start.elapsed() >= l);
+    let r = (|| {
+        sim.initialize()?;
+        loop {
+            if over(cli.timeout) {
+                let l = cli.timeout.unwrap_or_default().as_secs_f64();
+                sim.stop_early(&format!("the wall-clock limit --timeout {} s", fmt_g(l)))?;
+                return Ok(true);
+            }
+            if !sim.step()? {
+                return Ok(false);
+            }
+            progress.update(sim);
+        }
+    })();
+    progress.finish();
+    r
+}
+
+fn run(cli: &RunCli) -> Result<ExitCode, Error> {
+    let start = Instant::now();
+    let warn = cli.log_level >= LogLevel::Warning;
     let system = System::load(&cli.system)?;
-    for w in &system.warnings {
-        eprintln!("landing-master: warning: {w}");
+    if warn {
+        for w in &system.warnings {
+            eprintln!("landing-master: warning: {w}");
+        }
     }
     let mut sim = Simulation::new(&system, cli.options.clone())?;
     landing_master::landing::attach(&mut sim);
-    if !cli.options.verbose {
+    // With info and debug the engine prints its warnings with the plan.
+    if warn && !cli.options.verbose {
         for w in &sim.warnings {
             eprintln!("landing-master: warning: {w}");
         }
     }
-    let summary = match sim.run() {
-        Ok(s) => s,
+    let stepped = step_all(&mut sim, cli, start);
+    let timed_out = match stepped {
+        Ok(t) => t,
         Err(mut e) => {
             if let Some(p) = &cli.options.output_file
                 && sim.rows_written() > 0
@@ -206,26 +488,183 @@ fn run(cli: &Cli) -> Result<(), Error> {
             return Err(e);
         }
     };
+    let summary = sim.finish()?;
     print!("{summary}");
+    let _ = std::io::stdout().flush();
     if let Some(p) = &cli.summary_json {
         write_json(p, &summary.to_json())?;
+    }
+    if timed_out {
+        let kept = match &cli.options.output_file {
+            Some(p) => format!(
+                "; the {} rows recorded are in {}",
+                sim.rows_written(),
+                p.display()
+            ),
+            None => String::new(),
+        };
+        eprintln!(
+            "landing-master: error: the wall-clock limit --timeout {} s was reached at t = {} s \
+             (step {} of {}); the run stopped there{kept}",
+            fmt_g(cli.timeout.unwrap_or_default().as_secs_f64()),
+            fmt_g(sim.time()),
+            sim.steps_taken(),
+            sim.num_steps()
+        );
+        return Ok(ExitCode::from(EXIT_TIMEOUT));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `landing-master inspect SYSTEM`.
+fn inspect(path: &PathBuf) -> Result<(), Error> {
+    let sys = System::load(path)?;
+    let mut out = String::new();
+    inspect_text(&sys, &mut out);
+    // A closed pipe (`| head`) is not an error.
+    let _ = std::io::stdout().write_all(out.as_bytes());
+    for w in &sys.warnings {
+        eprintln!("landing-master: warning: {w}");
     }
     Ok(())
 }
 
+fn inspect_text(sys: &System, out: &mut String) {
+    use landing_master::system::Causality;
+    use std::fmt::Write as _;
+    let w = out;
+    let _ = writeln!(w, "system '{}' ({})", sys.name, sys.ssd_label);
+    let opt = |x: Option<f64>| x.map(fmt_g).unwrap_or_else(|| "-".to_string());
+    let _ = writeln!(
+        w,
+        "default experiment: start {} s, stop {} s, base step {} s",
+        opt(sys.start_time),
+        opt(sys.stop_time),
+        opt(sys.base_step_size)
+    );
+    let _ = writeln!(w, "\ninstances ({}):", sys.components.len());
+    for c in &sys.components {
+        let m = &sys.models[c.model];
+        let _ = writeln!(
+            w,
+            "  {:<10} {}  model {}  guid {}",
+            c.name, m.source, m.model_name, m.guid
+        );
+    }
+    for (ci, c) in sys.components.iter().enumerate() {
+        let m = sys.model_of(ci);
+        let _ = writeln!(w, "\nconnectors of {} (causality, type, unit):", c.name);
+        for v in &m.vars {
+            if matches!(v.causality, Causality::Input | Causality::Output) {
+                let _ = writeln!(
+                    w,
+                    "  {:<8} {:<8} {:<24} {}",
+                    format!("{:?}", v.causality).to_lowercase(),
+                    format!("{:?}", v.ty),
+                    v.name,
+                    if v.unit.is_empty() { "-" } else { &v.unit }
+                );
+            }
+        }
+        let _ = writeln!(
+            w,
+            "parameters of {} (model description start; SSD value):",
+            c.name
+        );
+        for (vi, v) in m.vars.iter().enumerate() {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            let r = landing_master::system::VarRef { comp: ci, var: vi };
+            let bound = sys.parameters.iter().rev().find(|a| a.target == r);
+            let unit = if v.unit.is_empty() || v.unit == "1" {
+                String::new()
+            } else {
+                format!(" {}", v.unit)
+            };
+            let _ = writeln!(
+                w,
+                "  {:<24} {}{unit}{}",
+                v.name,
+                v.start.as_deref().unwrap_or("-"),
+                match bound {
+                    Some(a) => format!("; {} ({})", a.value, a.origin),
+                    None => String::new(),
+                }
+            );
+        }
+    }
+    let _ = writeln!(w, "\nconnections ({}):", sys.connections.len());
+    for c in &sys.connections {
+        let lin = match c.linear {
+            Some((f, o)) => format!("  (factor {}, offset {})", fmt_g(f), fmt_g(o)),
+            None => String::new(),
+        };
+        let _ = writeln!(w, "  {} -> {}{lin}", sys.name_of(c.from), sys.name_of(c.to));
+    }
+    let names = |idx: &[usize]| {
+        idx.iter()
+            .map(|&i| sys.components[i].name.as_str())
+            .collect::<Vec<_>>()
+            .join(" -> ")
+    };
+    let edges: Vec<(usize, usize)> = sys
+        .connections
+        .iter()
+        .map(|c| (c.from.comp, c.to.comp))
+        .collect();
+    let derived = landing_master::order::gauss_seidel(sys.components.len(), &edges);
+    let _ = writeln!(w, "\nstepping order (Gauss-Seidel):");
+    match &sys.stepping_order {
+        Some(idx) => {
+            let _ = writeln!(
+                w,
+                "  default  {} (the SSD's stepping-order annotation, {})",
+                names(idx),
+                landing_master::ssp::STEPPING_ORDER_ANNOTATION
+            );
+        }
+        None => {
+            let _ = writeln!(
+                w,
+                "  default  {} (derived from the connections; the SSD has no stepping-order annotation)",
+                names(&derived.order)
+            );
+        }
+    }
+    let _ = writeln!(
+        w,
+        "  derived from the connections: {}",
+        names(&derived.order)
+    );
+}
+
 fn main() -> ExitCode {
-    let cli = match parse_args(std::env::args().skip(1).collect()) {
-        Ok(Some(cli)) => cli,
-        Ok(None) => return ExitCode::SUCCESS,
+    let parsed = match parse_args(std::env::args().skip(1).collect()) {
+        Ok(p) => p,
         Err(e) => {
             eprintln!("landing-master: error: {e}");
             return ExitCode::from(2);
         }
     };
-    // Capture the FMUs' log lines: they go into the error messages, and with --verbose to stderr.
-    landing_master::fmu_log::install(cli.options.verbose);
+    let cli = match parsed {
+        Parsed::Done => return ExitCode::SUCCESS,
+        Parsed::Inspect(p) => {
+            return match inspect(&p) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("landing-master: error: {e}");
+                    ExitCode::from(if e.kind == ErrorKind::Usage { 2 } else { 1 })
+                }
+            };
+        }
+        Parsed::Run(cli) => cli,
+    };
+    // Capture the FMUs' log lines: they go into the error messages, and from --log-level info up
+    // to stderr.
+    landing_master::fmu_log::install_with_echo(cli.log_level.fmu_echo());
     match run(&cli) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("landing-master: error: {e}");
             if let Some(p) = &cli.summary_json {

@@ -41,8 +41,8 @@ fn help_and_usage_errors() {
         assert!(help.contains(flag), "{flag}");
     }
     // The Jacobi note is under --algorithm; --order names its default.
-    let alg = help.find("--algorithm A").unwrap();
-    let order = help.find("--order a,b,c").unwrap();
+    let alg = help.find("--algorithm <A>").unwrap();
+    let order = help.find("--order <a,b,c>").unwrap();
     assert!(
         help[alg..order].contains("every connection lagged one step"),
         "{help}"
@@ -303,4 +303,401 @@ fn a_malformed_stepping_order_annotation_exits_1_with_one_error_line() {
             ),
         "{err}"
     );
+}
+
+fn landing_ssp() -> std::path::PathBuf {
+    let ssp = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmus/Landing.ssp");
+    assert!(
+        ssp.is_file(),
+        "{} is missing: run scripts/package",
+        ssp.display()
+    );
+    ssp
+}
+
+/// The summary without the lines that depend on the wall clock.
+fn without_wall_clock(stdout: &str) -> String {
+    stdout
+        .lines()
+        .filter(|l| {
+            !(l.starts_with("wall time") || l.starts_with("steps/s") || l.starts_with("real-time"))
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn inspect_prints_instances_connectors_parameters_connections_and_the_order() {
+    let ssp = landing_ssp();
+    let o = cli(&["inspect", ssp.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    let sys = landing_master::System::load(&ssp).unwrap();
+    assert!(
+        out.contains(&format!("instances ({}):", sys.components.len())),
+        "{out}"
+    );
+    for c in &sys.components {
+        let m = &sys.models[c.model];
+        let line = out
+            .lines()
+            .find(|l| l.trim_start().starts_with(&format!("{} ", c.name)))
+            .unwrap_or_else(|| panic!("no line for instance {}: {out}", c.name));
+        for part in [&m.source, &m.model_name, &m.guid] {
+            assert!(line.contains(part.as_str()), "{line}");
+        }
+    }
+    // Connectors with causality, type and unit (from the model description).
+    let section = |title: &str| {
+        let start = out.find(title).unwrap_or_else(|| panic!("{title}: {out}"));
+        let rest = &out[start..];
+        rest[..rest[1..].find("\n\n").map_or(rest.len(), |e| e + 1)].to_string()
+    };
+    let ugv_conn = section("connectors of ugv (causality, type, unit):");
+    assert!(
+        ugv_conn
+            .lines()
+            .any(|l| l.split_whitespace().collect::<Vec<_>>() == ["output", "Real", "dx_td", "m"]),
+        "{ugv_conn}"
+    );
+    assert!(
+        ugv_conn
+            .lines()
+            .any(|l| l.split_whitespace().collect::<Vec<_>>()
+                == ["output", "Boolean", "landed", "-"]),
+        "{ugv_conn}"
+    );
+    // Parameters: the model description's start, then the SSD's value and where it comes from.
+    let binding = &sys.parameters[0];
+    let comp = &sys.components[binding.target.comp].name;
+    let var = sys.var(binding.target);
+    let params = section(&format!("parameters of {comp} "));
+    let line = params
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some(var.name.as_str()))
+        .unwrap_or_else(|| panic!("{}: {params}", var.name));
+    let last = sys
+        .parameters
+        .iter()
+        .rev()
+        .find(|a| a.target == binding.target)
+        .unwrap();
+    assert!(
+        line.contains(var.start.as_deref().unwrap())
+            && line.contains(&format!("; {} ({})", last.value, last.origin)),
+        "{line}"
+    );
+    // Every connection, and the default order with where it comes from.
+    assert!(
+        out.contains(&format!("connections ({}):", sys.connections.len())),
+        "{out}"
+    );
+    for c in &sys.connections {
+        assert!(
+            out.contains(&format!(
+                "  {} -> {}",
+                sys.name_of(c.from),
+                sys.name_of(c.to)
+            )),
+            "{out}"
+        );
+    }
+    let want: Vec<&str> = sys
+        .stepping_order
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(|&i| sys.components[i].name.as_str())
+        .collect();
+    assert!(
+        out.contains(&format!(
+            "  default  {} (the SSD's stepping-order annotation, org.uav-ugv-landing.stepping-order)",
+            want.join(" -> ")
+        )),
+        "{out}"
+    );
+    // Without the annotation: the derived order, and it says so.
+    let d = folder_system("cli_inspect", &data("series.ssd"), &[]);
+    let o = cli(&["inspect", d.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains(
+            "  default  a -> b -> c (derived from the connections; the SSD has no stepping-order annotation)"
+        ),
+        "{}",
+        text(&o.stdout)
+    );
+    let o = cli(&["inspect", "/no/such/system.ssp"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("system /no/such/system.ssp does not exist"));
+    let o = cli(&["inspect"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("no SYSTEM given"));
+}
+
+#[test]
+fn progress_lines_go_to_stderr_and_change_nothing_else() {
+    let ssp = landing_ssp();
+    let out = scratch("cli_progress");
+    // About 100000 steps: several seconds at this master's speed, so past the 1 s delay.
+    let run = |name: &str, flag: &[&str]| {
+        let csv = out.join(format!("{name}.csv"));
+        let mut args = vec![
+            ssp.to_str().unwrap(),
+            "--stop-time",
+            "1000",
+            "--record",
+            "ugv.*",
+            "--decimation",
+            "100",
+            "--output-file",
+            csv.to_str().unwrap(),
+        ];
+        args.extend(flag);
+        let o = cli(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        let stdout = text(&o.stdout).replace(csv.to_str().unwrap(), "CSV");
+        (stdout, text(&o.stderr), std::fs::read(&csv).unwrap())
+    };
+    let (out_p, err_p, csv_p) = run("progress", &["--progress"]);
+    let (out_n, err_n, csv_n) = run("none", &["--progress", "--no-progress"]);
+    let lines: Vec<&str> = err_p
+        .lines()
+        .filter(|l| l.starts_with("landing-master: t = "))
+        .collect();
+    assert!(!lines.is_empty(), "no progress line: {err_p}");
+    assert!(
+        lines[0].contains(" / 1000 s (") && lines[0].contains("x real time, ETA "),
+        "{}",
+        lines[0]
+    );
+    assert!(!err_n.contains("landing-master: t = "), "{err_n}");
+    assert_eq!(err_p.lines().count(), lines.len(), "{err_p}");
+    assert_eq!(without_wall_clock(&out_p), without_wall_clock(&out_n));
+    assert!(csv_p == csv_n, "--progress changed the CSV");
+}
+
+#[test]
+fn a_timeout_stops_the_run_exits_3_and_keeps_the_rows_and_the_summary() {
+    let ssp = landing_ssp();
+    let out = scratch("cli_timeout");
+    let csv = out.join("r.csv");
+    let json = out.join("s.json");
+    let o = cli(&[
+        ssp.to_str().unwrap(),
+        "--stop-time",
+        "100000",
+        "--record",
+        "ugv.dx",
+        "--output-file",
+        csv.to_str().unwrap(),
+        "--summary-json",
+        json.to_str().unwrap(),
+        "--timeout",
+        "0.3",
+    ]);
+    assert_eq!(o.status.code(), Some(3), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with(
+            "landing-master: error: the wall-clock limit --timeout 0.3 s was reached at t = "
+        ) && err.contains("of 10000000); the run stopped there; the ")
+            && err.contains(" rows recorded are in "),
+        "{err}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["stop_reason"], "interrupted");
+    assert_eq!(v["interrupted"], "the wall-clock limit --timeout 0.3 s");
+    let steps = v["steps"].as_u64().unwrap();
+    assert!(steps > 0 && steps < 10_000_000, "{steps}");
+    let end = v["end_time"].as_f64().unwrap();
+    // Every step recorded, and the last row is that of the step at which the run stopped.
+    let text_csv = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<&str> = text_csv.lines().skip(1).collect();
+    assert_eq!(rows.len() as u64, 1 + steps);
+    assert_eq!(v["rows_written"].as_u64().unwrap(), 1 + steps);
+    let last_t: f64 = rows
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(last_t, end);
+    let stdout = text(&o.stdout);
+    assert!(
+        stdout.contains("stop reason       interrupted at t = ")
+            && stdout.contains(": the wall-clock limit --timeout 0.3 s"),
+        "{stdout}"
+    );
+    let o = cli(&[ssp.to_str().unwrap(), "--timeout", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--timeout: '-1' is not a positive number of seconds"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn log_level_chooses_what_goes_to_stderr() {
+    // A warning of the master (the last step is shorter) and a run that succeeds.
+    let d = folder_system("cli_log_level", &data("loop.ssd"), &[]);
+    let run = |extra: &[&str]| {
+        let mut args = vec![d.to_str().unwrap(), "--stop-time", "0.055"];
+        args.extend(extra);
+        let o = cli(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        text(&o.stderr)
+    };
+    let warning = "landing-master: warning: the stop time is not a whole number of steps";
+    let order = "Gauss-Seidel order: a -> b";
+    let default = run(&[]);
+    assert!(
+        default.contains(warning) && !default.contains(order),
+        "{default}"
+    );
+    assert_eq!(run(&["--log-level", "warning"]), default);
+    assert_eq!(run(&["--log-level", "error"]), "");
+    let info = run(&["--log-level", "info"]);
+    assert!(info.contains(warning) && info.contains(order), "{info}");
+    assert!(run(&["-v"]).contains(order));
+    // --log-level wins over -v.
+    assert_eq!(run(&["-v", "--log-level", "error"]), "");
+    // The FMU's own log lines: from info up; always in the error message.
+    let d = folder_system("cli_log_level_fmu", &data("series.ssd"), &[]);
+    let fail = |extra: &[&str]| {
+        let mut args = vec![d.to_str().unwrap(), "--set", "c.delay=20"];
+        args.extend(extra);
+        let o = cli(&args);
+        assert_eq!(o.status.code(), Some(1));
+        text(&o.stderr)
+    };
+    let echo = "landing-master: FMU log [c] ERROR: fmi2ExitInitializationMode: parameter delay";
+    for level in ["error", "warning"] {
+        let err = fail(&["--log-level", level]);
+        assert!(!err.contains(echo), "{level}: {err}");
+        assert!(
+            err.contains("the FMU logged: \"fmi2ExitInitializationMode"),
+            "{err}"
+        );
+    }
+    for level in ["info", "debug"] {
+        let err = fail(&["--log-level", level]);
+        assert!(err.contains(echo), "{level}: {err}");
+    }
+    let o = cli(&[d.to_str().unwrap(), "--log-level", "loud"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr)
+            .contains("--log-level: unknown value 'loud' (known: error, warning, info, debug)"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+/// The `landing-master ...` command lines of a Markdown file's code blocks (continuation lines
+/// joined), as words (single quotes removed), after the program name.
+fn readme_examples(markdown: &str) -> Vec<Vec<String>> {
+    let mut lines = Vec::new();
+    let mut in_code = false;
+    let mut current = String::new();
+    for l in markdown.lines() {
+        if l.trim_start().starts_with("```") {
+            in_code = !in_code;
+            continue;
+        }
+        if !in_code {
+            continue;
+        }
+        if !current.is_empty() || l.contains("landing-master ") {
+            let part = l.trim();
+            if let Some(head) = part.strip_suffix('\\') {
+                current.push_str(head);
+                current.push(' ');
+                continue;
+            }
+            current.push_str(part);
+            lines.push(std::mem::take(&mut current));
+        }
+    }
+    let prefixes = [
+        "cargo run --release -p landing-master -- ",
+        "target/release/landing-master ",
+        "landing-master ",
+    ];
+    lines
+        .iter()
+        .filter_map(|l| {
+            let rest = prefixes.iter().find_map(|p| l.strip_prefix(p))?;
+            // The usage line (`landing-master SYSTEM [FLAGS]`) is not an example.
+            if rest.contains("SYSTEM") {
+                return None;
+            }
+            Some(
+                rest.split_whitespace()
+                    .map(|w| w.trim_matches('\'').to_string())
+                    .collect(),
+            )
+        })
+        .collect()
+}
+
+/// Every `landing-master` example of master/README.md and README.md runs (from the workspace root,
+/// 1 s of simulated time, output files in a scratch folder), and the files it reads exist.
+#[test]
+fn the_readme_examples_run() {
+    landing_ssp();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let out = scratch("cli_readme");
+    let mut n = 0;
+    for readme in ["master/README.md", "README.md"] {
+        let examples = readme_examples(&std::fs::read_to_string(root.join(readme)).unwrap());
+        assert!(!examples.is_empty(), "no example in {readme}");
+        for (k, words) in examples.iter().enumerate() {
+            let mut args: Vec<String> = Vec::new();
+            let mut it = words.iter();
+            while let Some(w) = it.next() {
+                args.push(w.clone());
+                if w == "--output-file" || w == "--summary-json" {
+                    let v = it.next().unwrap();
+                    let name = std::path::Path::new(v).file_name().unwrap();
+                    args.push(
+                        out.join(format!("{k}-{}", name.to_str().unwrap()))
+                            .display()
+                            .to_string(),
+                    );
+                } else if w == "--ssv" || w == "--scenario" {
+                    let v = it.next().unwrap();
+                    assert!(root.join(v).is_file(), "{readme}: {v} does not exist");
+                    args.push(v.clone());
+                }
+            }
+            let sys = args
+                .iter()
+                .find(|a| !a.starts_with('-') && a.as_str() != "inspect")
+                .unwrap();
+            assert!(root.join(sys).exists(), "{readme}: {sys} does not exist");
+            if args[0] != "inspect" {
+                args.extend(["--stop-time".to_string(), "1".to_string()]);
+            }
+            let o = Command::new(env!("CARGO_BIN_EXE_landing-master"))
+                .current_dir(&root)
+                .args(&args)
+                .output()
+                .unwrap();
+            assert_eq!(
+                o.status.code(),
+                Some(0),
+                "{readme}: landing-master {}: {}",
+                words.join(" "),
+                text(&o.stderr)
+            );
+            n += 1;
+        }
+    }
+    assert!(n >= 6, "{n} examples");
 }
