@@ -646,16 +646,23 @@ fn readme_examples(markdown: &str) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// Every `landing-master` example of master/README.md and README.md runs (from the workspace root,
-/// 1 s of simulated time, output files in a scratch folder), and the files it reads exist.
+/// Every `landing-master` example of master/README.md, README.md and `--help` runs (from the
+/// workspace root, 1 s of simulated time, output files in a scratch folder), and the files it
+/// reads exist.
 #[test]
 fn the_readme_examples_run() {
     landing_ssp();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let out = scratch("cli_readme");
     let mut n = 0;
-    for readme in ["master/README.md", "README.md"] {
-        let examples = readme_examples(&std::fs::read_to_string(root.join(readme)).unwrap());
+    let help = text(&cli(&["--help"]).stdout);
+    let help_examples = format!("```\n{}\n```\n", &help[help.find("EXAMPLES:").unwrap()..]);
+    for readme in ["master/README.md", "README.md", "--help"] {
+        let markdown = match readme {
+            "--help" => help_examples.clone(),
+            f => std::fs::read_to_string(root.join(f)).unwrap(),
+        };
+        let examples = readme_examples(&markdown);
         assert!(!examples.is_empty(), "no example in {readme}");
         for (k, words) in examples.iter().enumerate() {
             let mut args: Vec<String> = Vec::new();
@@ -699,5 +706,5 @@ fn the_readme_examples_run() {
             n += 1;
         }
     }
-    assert!(n >= 6, "{n} examples");
+    assert!(n >= 8, "{n} examples");
 }
