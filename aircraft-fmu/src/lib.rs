@@ -243,6 +243,56 @@ pub struct Aircraft {
     t_g_in: f64,
 }
 
+/// What the four RK4 stages of one internal step share: the airframe, the propeller, the held
+/// actuator terms, the wind at the stage times (None in still air) and the turbulence sample.
+struct Stages<'a> {
+    af: &'a Airframe,
+    prop: &'a Propulsion,
+    held: Held<'a>,
+    winds: [Option<V3>; 4],
+    turb: V3,
+    turb_rates: V3,
+}
+
+impl Stages<'_> {
+    /// One RK4 step of the rigid body from `x` at `t` over `dt`, then the quaternion renormalised.
+    /// Returns the inertial acceleration at the step start (RK4's first stage = accelerometer).
+    ///
+    /// Not inlined into [`Model::step`] (measured with callgrind: inlined there, next to the
+    /// controller updates, the four stages took about 50 more instructions per internal step).
+    #[inline(never)]
+    fn integrate(&self, t: f64, x: &mut State, dt: f64, flow_ref: &mut Option<StageRef>) -> V3 {
+        let mut a = V3::zeros();
+        let mut stage = 0;
+        // The derivative reads the velocities, attitude and rates only (not position, not work).
+        rk4_reading::<{ ix::U }, { ix::R + 1 }, _>(
+            t,
+            x,
+            dt,
+            #[inline(always)]
+            |_, xs, dx| {
+                let rot = derivative_held(
+                    self.af,
+                    self.prop,
+                    &self.held,
+                    xs,
+                    self.winds[stage],
+                    self.turb,
+                    self.turb_rates,
+                    dx,
+                    flow_ref,
+                );
+                if stage == 0 {
+                    a = inertial_acceleration(xs, &rot, dx);
+                }
+                stage += 1;
+            },
+        );
+        normalize_quaternion(x);
+        a
+    }
+}
+
 impl Aircraft {
     fn validate_controllers(&self) -> Result<(), ModelError> {
         let t = &self.p.tecs;
@@ -313,7 +363,11 @@ impl Aircraft {
         let c_ = (rot[(2, 1)] * rot[(2, 1)] + rot[(2, 2)] * rot[(2, 2)]).sqrt();
         let cos_phi = if c_ > 0.0 { rot[(2, 2)] / c_ } else { 1.0 }.max(0.5);
         let (t_min, t_max) = self.prop.thrust_limits(va);
-        let meas = TecsMeas {
+        // Written into the law in place, field by field: the law is large, and this is the hot path
+        // (measured: a temporary measurement and TECS output cost two memcpy calls, about 70
+        // instructions, per evaluation).
+        let law = &mut self.law;
+        law.meas = TecsMeas {
             h: -x[ix::PD],
             h_dot: -v_ned[2],
             v_k,
@@ -330,22 +384,16 @@ impl Aircraft {
             trim: self.table.lookup(va),
             trim_turn: self.table.lookup(va * cos_phi.sqrt()),
         };
-        let to = self.tecs.evaluate(v_k_des, &hc, &meas, dt);
-        let lo = self.lat.evaluate(chi_des, chi, phi, x[ix::P], x[ix::R], dt);
-        let act = Actuators {
+        law.tecs = self.tecs.evaluate(v_k_des, &hc, &law.meas, dt);
+        law.lat = self.lat.evaluate(chi_des, chi, phi, x[ix::P], x[ix::R], dt);
+        law.act = Actuators {
             surfaces: forces::Surfaces {
-                de: to.delta_e,
-                da: lo.da,
-                dr: lo.dr,
+                de: law.tecs.delta_e,
+                da: law.lat.da,
+                dr: law.lat.dr,
             },
-            delta_t: self.prop.throttle_for_thrust(to.t_cmd, va),
+            delta_t: self.prop.throttle_for_thrust(law.tecs.t_cmd, va),
         };
-        // Field by field: the law is large, and this is the hot path (no temporary copy).
-        let law = &mut self.law;
-        law.meas = meas;
-        law.tecs = to;
-        law.lat = lo;
-        law.act = act;
         law.v_ned = v_ned;
         law.chi = chi;
         law.phi = phi;
@@ -694,7 +742,6 @@ impl Model for Aircraft {
             ground_effect::GroundEffect::FREE_AIR
         };
         let held = Held::with_ground_effect(&self.aero, prop, &law.act, &self.ge);
-        let flow_ref = &mut self.flow_ref;
         // Wind (steady + gust) at the stage times t, t + dt/2 (twice), t + dt; None in still air.
         // Steady wind plus the car's flow field (held over the step, like its input).
         let wc = self.u.wind_car;
@@ -706,35 +753,15 @@ impl Model for Aircraft {
             (w != V3::zeros()).then_some(w)
         };
         let wind_mid = wind_at(t + 0.5 * dt);
-        let winds = [wind_at(t), wind_mid, wind_mid, wind_at(t + dt)];
-        // Inertial acceleration at the step start for the filters (RK4's first stage = accelerometer).
-        let mut a = V3::zeros();
-        let mut stage = 0;
-        // The derivative reads the velocities, attitude and rates only (not position, not work).
-        rk4_reading::<{ ix::U }, { ix::R + 1 }, _>(
-            t,
-            &mut self.x,
-            dt,
-            #[inline(always)]
-            |_, xs, dx| {
-                let rot = derivative_held(
-                    af,
-                    prop,
-                    &held,
-                    xs,
-                    winds[stage],
-                    turb,
-                    turb_rates,
-                    dx,
-                    flow_ref,
-                );
-                if stage == 0 {
-                    a = inertial_acceleration(xs, &rot, dx);
-                }
-                stage += 1;
-            },
-        );
-        normalize_quaternion(&mut self.x);
+        let stages = Stages {
+            af,
+            prop,
+            held,
+            winds: [wind_at(t), wind_mid, wind_mid, wind_at(t + dt)],
+            turb,
+            turb_rates,
+        };
+        let a = stages.integrate(t, &mut self.x, dt, &mut self.flow_ref);
 
         let m = &law.meas;
         let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
