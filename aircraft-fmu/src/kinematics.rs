@@ -87,6 +87,20 @@ pub fn euler_of(x: &State) -> (f64, f64, f64) {
     UnitQuaternion::new_unchecked(attitude(x)).euler_angles()
 }
 
+/// The yaw of [`euler_of`] alone, to the bit (the same `nalgebra` rotation and operations, without the
+/// roll's `atan2`): the heading output, read after every communication step.
+#[inline]
+pub fn yaw_of(x: &State) -> f64 {
+    let r = UnitQuaternion::new_unchecked(attitude(x)).to_rotation_matrix();
+    if r[(2, 0)].abs() < 1.0 {
+        let theta_cos = (-r[(2, 0)].asin()).cos();
+        (r[(1, 0)] / theta_cos).atan2(r[(0, 0)] / theta_cos)
+    } else {
+        // Gimbal lock (and NaN): euler_of's yaw is zero there.
+        0.0
+    }
+}
+
 /// Derivative of the 13 rigid-body states (Beard & McLain eqs. 3.14-3.17 with the quaternion form B.1),
 /// in two parts. This first part needs only the state and its rotation: position and attitude rates,
 /// and the accelerations without the applied loads (`-omega x v` plus gravity `R^T (0, 0, g)`, and the
@@ -217,6 +231,7 @@ mod tests {
             assert!((phi_ - phi).abs() < 1e-12);
             assert!((theta_ - theta).abs() < 1e-12);
             assert!((psi_ - psi).abs() < 1e-12);
+            assert_eq!(yaw_of(&x).to_bits(), psi_.to_bits());
             let r = rot_body_to_ned(&attitude(&x));
             // Orthonormal, and the book's form equals nalgebra's rotation of the unit quaternion.
             assert!((r * r.transpose() - M3::identity()).norm() < 1e-14);

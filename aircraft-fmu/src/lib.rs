@@ -497,7 +497,7 @@ impl Aircraft {
     }
     /// Heading, rad.
     pub fn psi(&self) -> f64 {
-        kinematics::euler_of(&self.x).2
+        kinematics::yaw_of(&self.x)
     }
     /// Thrust at the present throttle and airspeed, N.
     pub fn thrust(&self) -> f64 {
