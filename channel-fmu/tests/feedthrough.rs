@@ -4,18 +4,18 @@
 //! at the same communication point, without a step (`fmi2_export::testing::assert_feedthrough_declared`).
 
 use channel_fmu::Channel;
-use fmi2_export::{Instance, testing};
-
-/// An instance stepped `steps` times by 10 ms.
-fn point(steps: usize) -> Instance<Channel> {
-    let mut inst = testing::init_with::<Channel>("feedthrough", &[]);
-    for k in 0..steps {
-        testing::do_step(&mut inst, k as f64 * 0.01, 0.01);
-    }
-    inst
-}
+use fmi2_export::testing;
 
 #[test]
 fn no_output_depends_directly_on_an_input() {
-    testing::assert_feedthrough_declared(vec![("at start", point(0)), ("after 2 s", point(200))]);
+    testing::assert_feedthrough_declared(vec![
+        (
+            "at start",
+            testing::stepped::<Channel>("feedthrough", &[], 0, 0.01),
+        ),
+        (
+            "after 2 s",
+            testing::stepped::<Channel>("feedthrough", &[], 200, 0.01),
+        ),
+    ]);
 }

@@ -59,6 +59,16 @@ pub fn init_with<M: Model>(name: &str, reals: &[(&str, f64)]) -> Instance<M> {
     inst
 }
 
+/// A new instance named `name` with the given Real variables set, initialized at 0 and stepped
+/// `steps` times by `h` (asserting `fmi2OK` throughout): an operating point for a test.
+pub fn stepped<M: Model>(name: &str, reals: &[(&str, f64)], steps: usize, h: f64) -> Instance<M> {
+    let mut inst = init_with(name, reals);
+    for k in 0..steps {
+        do_step(&mut inst, k as f64 * h, h);
+    }
+    inst
+}
+
 /// One communication step from `t` of size `h`, asserting `fmi2OK`.
 pub fn do_step<M: Model>(inst: &mut Instance<M>, t: f64, h: f64) {
     let s = inst.do_step(t, h);

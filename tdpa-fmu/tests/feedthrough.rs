@@ -3,19 +3,19 @@
 //! `dependencies=""`. At each operating point every input is changed alone and the outputs are read
 //! at the same communication point, without a step (`fmi2_export::testing::assert_feedthrough_declared`).
 
-use fmi2_export::{Instance, testing};
+use fmi2_export::testing;
 use tdpa_fmu::Tdpa;
-
-/// An instance stepped `steps` times by 10 ms.
-fn point(steps: usize) -> Instance<Tdpa> {
-    let mut inst = testing::init_with::<Tdpa>("feedthrough", &[]);
-    for k in 0..steps {
-        testing::do_step(&mut inst, k as f64 * 0.01, 0.01);
-    }
-    inst
-}
 
 #[test]
 fn no_output_depends_directly_on_an_input() {
-    testing::assert_feedthrough_declared(vec![("at start", point(0)), ("after 2 s", point(200))]);
+    testing::assert_feedthrough_declared(vec![
+        (
+            "at start",
+            testing::stepped::<Tdpa>("feedthrough", &[], 0, 0.01),
+        ),
+        (
+            "after 2 s",
+            testing::stepped::<Tdpa>("feedthrough", &[], 200, 0.01),
+        ),
+    ]);
 }
