@@ -81,7 +81,8 @@ def test_package_merges_a_win64_library_built_elsewhere(tmp_path):
     with zipfile.ZipFile(out) as z:
         names = z.namelist()
         assert names == ["modelDescription.xml", "binaries/linux64/Channel.so", "binaries/win64/Channel.dll",
-                         "documentation/index.html"]
+                         "documentation/index.html", "documentation/LICENSE-MIT.txt",
+                         "documentation/LICENSE-APACHE.txt"]
         assert z.read("binaries/linux64/Channel.so") == so
         assert z.read("binaries/win64/Channel.dll") == dll.read_bytes()
     assert sorted(fmpy.supported_platforms(str(out))) == ["linux64", "win64"]
