@@ -33,6 +33,7 @@ use std::time::Instant;
 use crate::algorithm::CoSimAlgorithm;
 use crate::domain::DomainObserver;
 use crate::error::{Error, Result};
+use crate::input_file::InputTable;
 use crate::instances::{Instances, Phase};
 use crate::manipulator::{Manipulator, ScenarioManipulator};
 use crate::observer::{Domain, Flow, Observer, Recorder, StopConditions};
@@ -98,6 +99,9 @@ impl<'a> Simulation<'a> {
 
         let mut x = Instances::new(sys, grid);
         let mut manipulators: Vec<Box<dyn Manipulator + 'a>> = Vec::new();
+        if let Some(p) = &opts.input_file {
+            manipulators.push(Box::new(InputTable::load(p, sys)?));
+        }
         if let Some(s) = scenario {
             manipulators.push(Box::new(ScenarioManipulator::new(s, &mut x, opts.verbose)));
         }
@@ -292,6 +296,10 @@ impl<'a> Simulation<'a> {
         self.set_start_values()?;
         self.x.setup_experiment_all()?;
         self.x.enter_initialization_all()?;
+        let t0 = self.grid.t0;
+        for m in self.manipulators.iter_mut() {
+            m.initializing(&mut self.x, t0)?;
+        }
         self.algorithm.initialize(&mut self.x)?;
         let n = self.x.len();
         for i in 0..n {
@@ -305,7 +313,6 @@ impl<'a> Simulation<'a> {
         for c in 0..n {
             self.x.set_inputs(c)?;
         }
-        let t0 = self.grid.t0;
         for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
             o.simulation_initialized(&mut self.x, t0)?;
         }

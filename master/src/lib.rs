@@ -33,6 +33,7 @@ pub mod engine;
 pub mod error;
 mod exchange;
 pub mod fmu_log;
+pub mod input_file;
 pub mod instances;
 pub mod landing;
 pub mod manipulator;

@@ -19,7 +19,9 @@ const EXIT_TIMEOUT: u8 = 3;
 
 const AFTER_HELP: &str = "\
 SYSTEM is a .ssp archive (SystemStructure.ssd at its root, FMUs under resources/), a folder
-containing SystemStructure.ssd, or an .ssd file (its sources are relative to its folder).
+containing SystemStructure.ssd, or an .ssd file (its sources are relative to its folder). It can
+also be a single .fmu: one instance whose variables are named without the instance prefix (as
+FMPy names them), with the FMU's DefaultExperiment, inputs driven by --input-file.
 
 EXIT STATUS: 0 when the run completed (stop time or stop condition), 1 on an error of the system
 or an FMU, 2 on a usage error, 3 when --timeout stopped the run (the rows recorded so far are in
@@ -29,6 +31,8 @@ EXAMPLES:
     landing-master fmus/Landing.ssp --stop-time 120 --stop-when ugv.landed --stop-when ugv.crashed \\
         --output-file landing.csv --decimation 10 --summary-json summary.json
     landing-master inspect fmus/Landing.ssp
+    landing-master fmus/Ugv.fmu --stop-time 45 --step-size 0.05 --output-file ugv_alone.csv \\
+        --input-file cross-check/fmus/2.0/cs/linux64/uav-ugv-landing/0.1.0/Ugv/Ugv_in.csv
 ";
 
 /// landing-master: fixed-step co-simulation of an SSP 1.0 system of FMI 2.0 Co-Simulation FMUs
@@ -64,7 +68,8 @@ enum Command {
 
 #[derive(Args, Debug)]
 struct InspectArgs {
-    /// The system: a .ssp archive, a folder containing SystemStructure.ssd, or an .ssd file
+    /// The system: a .ssp archive, a folder containing SystemStructure.ssd, an .ssd file, or a
+    /// single .fmu
     #[arg(value_name = "SYSTEM")]
     system: Option<PathBuf>,
     /// This text
@@ -74,7 +79,8 @@ struct InspectArgs {
 
 #[derive(Args, Debug)]
 struct RunArgs {
-    /// The system: a .ssp archive, a folder containing SystemStructure.ssd, or an .ssd file
+    /// The system: a .ssp archive, a folder containing SystemStructure.ssd, an .ssd file, or a
+    /// single .fmu
     #[arg(value_name = "SYSTEM")]
     system: Option<PathBuf>,
     /// Start time, s (default: SSD DefaultExperiment startTime, else 0)
@@ -113,6 +119,11 @@ struct RunArgs {
     /// actions: override, bias, reset
     #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
     scenario: Option<PathBuf>,
+    /// Drive unconnected inputs from a CSV table (time, then one column per variable, as the FMI
+    /// Cross-Check's <Model>_in.csv): continuous Reals interpolated linearly, other variables
+    /// holding the last row at or before t, as FMPy does
+    #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
+    input_file: Option<PathBuf>,
     /// Write results as CSV (time, then instance.variable columns); the row at time t holds the
     /// values after the step that ends at t
     #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
@@ -273,6 +284,7 @@ fn resolve_run(a: RunArgs) -> Result<RunCli, Error> {
     o.sets = a.set;
     o.stop_when = a.stop_when;
     o.scenario = a.scenario;
+    o.input_file = a.input_file;
     o.output_file = a.output_file;
     o.record = a.record;
     o.record_all_outputs = a.record_all_outputs;

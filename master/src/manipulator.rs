@@ -1,5 +1,6 @@
 //! Manipulators (libcosim's `manipulator` interface): they act on the instances before each step.
-//! The built-in one plays a timed scenario ([`crate::scenario`]).
+//! The built-in ones play an input file ([`crate::input_file`]) and a timed scenario
+//! ([`crate::scenario`]).
 
 use crate::error::Result;
 use crate::exchange::Modifier;
@@ -11,6 +12,12 @@ use crate::value::{Value, VarType};
 
 /// Acts on the instances when a step begins.
 pub trait Manipulator {
+    /// Called in Initialization Mode at the start time `t0`, after the start values are set and
+    /// before the algorithm's initial exchange.
+    fn initializing(&mut self, _x: &mut Instances, _t0: f64) -> Result<()> {
+        Ok(())
+    }
+
     /// Called before the step that begins at `t`.
     fn step_commencing(&mut self, x: &mut Instances, t: f64) -> Result<()>;
 

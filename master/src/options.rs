@@ -70,6 +70,9 @@ pub struct Options {
     /// Stop conditions; any true stops the run.
     pub stop_when: Vec<String>,
     pub scenario: Option<PathBuf>,
+    /// A CSV table of input values over time (FMI Cross-Check `_in.csv` layout), played into
+    /// unconnected inputs before every step ([`crate::input_file`]).
+    pub input_file: Option<PathBuf>,
     /// Variables to record (`instance.variable`, or `instance.*` for all outputs of an instance).
     pub record: Vec<String>,
     /// Record every output of every instance (after `record`).
@@ -93,6 +96,7 @@ impl Default for Options {
             sets: Vec::new(),
             stop_when: Vec::new(),
             scenario: None,
+            input_file: None,
             record: Vec::new(),
             record_all_outputs: false,
             decimation: 1,

@@ -90,6 +90,9 @@ pub struct Model {
     by_name: HashMap<String, usize>,
     /// DefaultExperiment stepSize of the FMU, s.
     pub default_step: Option<f64>,
+    /// DefaultExperiment startTime and stopTime of the FMU, s (the defaults of a single-FMU run).
+    pub default_start: Option<f64>,
+    pub default_stop: Option<f64>,
     pub can_handle_variable_step: bool,
     pub(crate) import: Fmi2Import,
 }
@@ -170,6 +173,9 @@ pub struct System {
     pub stepping_order: Option<Vec<usize>>,
     /// Things that do not stop the run but that the user should know (printed by the CLI).
     pub warnings: Vec<String>,
+    /// Loaded from a single `.fmu` ([`System::load`]): one instance, and variables are named
+    /// without the instance prefix (as FMPy and the FMI Cross-Check files name them).
+    pub single_fmu: bool,
 }
 
 fn levenshtein(a: &str, b: &str) -> usize {
@@ -318,6 +324,8 @@ fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
         vars,
         by_name,
         default_step: md.default_experiment.as_ref().and_then(|d| d.step_size),
+        default_start: md.default_experiment.as_ref().and_then(|d| d.start_time),
+        default_stop: md.default_experiment.as_ref().and_then(|d| d.stop_time),
         can_handle_variable_step,
         import,
     })
@@ -325,8 +333,21 @@ fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
 
 impl System {
     /// Load a system: a `.ssp` zip, a folder containing `SystemStructure.ssd`, or an `.ssd` file.
+    ///
+    /// A single `.fmu` is a system of one instance, named after the FMU's `modelName` (or `model`
+    /// when that name contains a `.`), without connections: its variables are named without the
+    /// instance prefix (`h`, and `Aircraft.h` also resolves), its DefaultExperiment gives the
+    /// start and stop time, and unconnected inputs keep their start values unless an input file
+    /// drives them ([`crate::Options::input_file`]).
     pub fn load(path: impl AsRef<Path>) -> Result<System> {
         let path = path.as_ref();
+        if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("fmu"))
+            && path.is_file()
+        {
+            return System::load_fmu(path);
+        }
         let mut container = Container::open(path)?;
         let ssd_label = container.ssd_label();
         let text = container.read_ssd()?;
@@ -402,6 +423,7 @@ impl System {
             base_step_size: ssd.base_step_size,
             stepping_order: None,
             warnings,
+            single_fmu: false,
         };
         if let Some(so) = &ssd.stepping_order {
             let order = sys.instance_order(&so.names).map_err(|e| {
@@ -571,6 +593,42 @@ impl System {
         Ok(sys)
     }
 
+    /// [`System::load`] of a single `.fmu`.
+    fn load_fmu(path: &Path) -> Result<System> {
+        let label = path.display().to_string();
+        let bytes =
+            std::fs::read(path).map_err(|e| Error::io(format!("cannot read {label}"), &e))?;
+        let source = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| label.clone());
+        let model = import_model(&source, label.clone(), bytes)?;
+        let name = if model.model_name.is_empty() || model.model_name.contains('.') {
+            "model".to_string()
+        } else {
+            model.model_name.clone()
+        };
+        Ok(System {
+            path: path.to_path_buf(),
+            ssd_label: label,
+            name: name.clone(),
+            start_time: model.default_start,
+            stop_time: model.default_stop,
+            models: vec![model],
+            components: vec![Component {
+                name,
+                model: 0,
+                line: 0,
+            }],
+            connections: Vec::new(),
+            parameters: Vec::new(),
+            base_step_size: None,
+            stepping_order: None,
+            warnings: Vec::new(),
+            single_fmu: true,
+        })
+    }
+
     fn binding_set(
         &self,
         container: &mut Container,
@@ -703,14 +761,29 @@ impl System {
         &self.model_of(r.comp).vars[r.var]
     }
 
-    /// `instance.variable`.
+    /// `instance.variable` (the variable's name alone in a single-FMU system).
     pub fn name_of(&self, r: VarRef) -> String {
+        if self.single_fmu {
+            return self.var(r).name.clone();
+        }
         format!("{}.{}", self.components[r.comp].name, self.var(r).name)
     }
 
-    /// Resolve `instance.variable` (split at the first `.`: instance names contain none).
+    /// Resolve `instance.variable` (split at the first `.`: instance names contain none). In a
+    /// single-FMU system the variable's own name (which may contain dots) is tried first, then
+    /// `instance.variable`.
     pub fn resolve(&self, full: &str) -> Result<VarRef> {
         let full = full.trim();
+        if self.single_fmu {
+            if let Some(v) = self.models[0].var(full) {
+                return Ok(VarRef { comp: 0, var: v });
+            }
+            let prefix = format!("{}.", self.components[0].name);
+            return match full.strip_prefix(&prefix) {
+                Some(var) => self.resolve_in(0, var, ""),
+                None => self.resolve_in(0, full, ""),
+            };
+        }
         let Some((inst, var)) = full.split_once('.') else {
             return Err(Error::system(format!(
                 "'{full}' is not of the form instance.variable"

@@ -677,7 +677,7 @@ fn the_readme_examples_run() {
                             .display()
                             .to_string(),
                     );
-                } else if w == "--ssv" || w == "--scenario" {
+                } else if w == "--ssv" || w == "--scenario" || w == "--input-file" {
                     let v = it.next().unwrap();
                     assert!(root.join(v).is_file(), "{readme}: {v} does not exist");
                     args.push(v.clone());
