@@ -294,6 +294,37 @@ impl Stages<'_> {
 }
 
 impl Aircraft {
+    /// The relations among the parameters (each parameter's own range is checked by the layer
+    /// when it is set).
+    fn check_parameters(&self) -> Result<(), ModelError> {
+        let p = &self.p;
+        if p.h0 <= p.h_crash {
+            return Err(ModelError::new(format!(
+                "parameter h0 = {} m must be above h_crash = {} m",
+                p.h0, p.h_crash
+            )));
+        }
+        if !(p.turb_h_ref.is_finite() && p.turb_h_ref >= 0.0) {
+            return Err(ModelError::new(format!(
+                "parameter turb_h_ref = {} m must be finite and >= 0 (0: the current height)",
+                p.turb_h_ref
+            )));
+        }
+        if !(0..=wind::INTENSITY_FROM_WIND).contains(&p.turbulence) {
+            return Err(ModelError::new(format!(
+                "parameter turbulence = {} must be 0 (none), 1 (light), 2 (moderate), 3 (severe) or 4 (from the mean wind wind_w20)",
+                p.turbulence
+            )));
+        }
+        if p.turbulence == wind::INTENSITY_FROM_WIND && p.mean_wind.w20 <= 0.0 {
+            return Err(ModelError::new(format!(
+                "parameter turbulence = 4 derives the intensity from the mean wind, but wind_w20 = {} m/s is not > 0",
+                p.mean_wind.w20
+            )));
+        }
+        Ok(())
+    }
+
     fn validate_controllers(&self) -> Result<(), ModelError> {
         let t = &self.p.tecs;
         let l = &self.p.lat;
@@ -542,33 +573,8 @@ impl Model for Aircraft {
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.check_parameters()?;
         let p = self.p.clone();
-        // ---- parameters: each has its declared range, checked by the layer when it is set
-        // (finite, and >= 0 for the gust's durations); what is left are the relations.
-        if p.h0 <= p.h_crash {
-            return Err(ModelError::new(format!(
-                "parameter h0 = {} m must be above h_crash = {} m",
-                p.h0, p.h_crash
-            )));
-        }
-        if !(p.turb_h_ref.is_finite() && p.turb_h_ref >= 0.0) {
-            return Err(ModelError::new(format!(
-                "parameter turb_h_ref = {} m must be finite and >= 0 (0: the current height)",
-                p.turb_h_ref
-            )));
-        }
-        if !(0..=wind::INTENSITY_FROM_WIND).contains(&p.turbulence) {
-            return Err(ModelError::new(format!(
-                "parameter turbulence = {} must be 0 (none), 1 (light), 2 (moderate), 3 (severe) or 4 (from the mean wind wind_w20)",
-                p.turbulence
-            )));
-        }
-        if p.turbulence == wind::INTENSITY_FROM_WIND && p.mean_wind.w20 <= 0.0 {
-            return Err(ModelError::new(format!(
-                "parameter turbulence = 4 derives the intensity from the mean wind, but wind_w20 = {} m/s is not > 0",
-                p.mean_wind.w20
-            )));
-        }
         let mut af = p.airframe.clone();
         af.derive();
         af.validate().map_err(ModelError::new)?;
@@ -696,6 +702,18 @@ impl Model for Aircraft {
         self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
         self.inputs_written = true;
         self.initialized = true;
+        Ok(())
+    }
+
+    fn check_state(&self) -> Result<(), String> {
+        self.check_parameters().map_err(|e| e.to_string())?;
+        let mut af = self.p.airframe.clone();
+        af.derive();
+        af.validate()?;
+        self.validate_controllers().map_err(|e| e.to_string())?;
+        if let Some(k) = self.x.iter().position(|v| !v.is_finite()) {
+            return Err(format!("rigid-body state component {k} is not finite"));
+        }
         Ok(())
     }
 

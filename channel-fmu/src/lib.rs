@@ -321,6 +321,15 @@ impl Model for Channel {
         Ok(())
     }
 
+    fn check_state(&self) -> Result<(), String> {
+        self.validate().map_err(|e| e.to_string())
+    }
+
+    /// The packets sent in a step of `h` (one per send period), each a send and a receive.
+    fn events_in_step(&self, h: f64) -> f64 {
+        h / self.p.send_period
+    }
+
     /// Event-driven: one call per communication step.
     fn max_step(&self) -> f64 {
         f64::INFINITY

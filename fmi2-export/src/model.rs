@@ -70,12 +70,26 @@ pub trait Model:
     /// sub-steps. Event-driven models return `f64::INFINITY` (one call per communication step).
     fn max_step(&self) -> f64;
 
+    /// Events the model handles inside one communication step of length `h` besides its sub-steps
+    /// (the channel's packets), counted with the sub-steps against the layer's bound on the work of
+    /// one `fmi2DoStep` ([`crate::MAX_STEP_WORK`]). Default: none.
+    fn events_in_step(&self, _h: f64) -> f64 {
+        0.0
+    }
+
     /// Called once at the start of every communication step `[t, t + h]`, before its sub-steps, with
     /// the inputs of time `t` in place. Default: nothing to do.
     fn begin_step(&mut self, _t: f64, _h: f64) {}
 
     /// Advance from `t` to `t + dt` with the inputs held constant.
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError>;
+
+    /// The invariants of an initialized model that the variable table cannot state (relations of
+    /// parameters, internal states), checked when a serialized state is restored. The layer has
+    /// already checked every table value (finite, in range). Default: none.
+    fn check_state(&self) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Recompute outputs that follow directly from inputs and parameters (no time advance). The layer
     /// calls it lazily before a read that follows a write. Default: nothing to do.

@@ -579,6 +579,10 @@ impl Model for Tdpa {
         Ok(())
     }
 
+    fn check_state(&self) -> Result<(), String> {
+        self.validate().map_err(|e| e.to_string())
+    }
+
     fn max_step(&self) -> f64 {
         // One PO/PC update per communication step: ΔT is the real step.
         f64::INFINITY

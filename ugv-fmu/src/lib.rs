@@ -259,6 +259,10 @@ impl Model for Ugv {
         Ok(())
     }
 
+    fn check_state(&self) -> Result<(), String> {
+        self.p.validate()
+    }
+
     fn max_step(&self) -> f64 {
         self.p.dt_internal
     }

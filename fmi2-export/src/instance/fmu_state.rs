@@ -3,8 +3,9 @@
 use bincode::Options as _;
 use serde::{Deserialize, Serialize};
 
+use super::values::ScalarValue;
 use super::{Instance, State, Status};
-use crate::model::Model;
+use crate::model::{Kind, Model};
 use crate::state_machine::Function;
 
 /// Everything needed to continue a simulation exactly: the model and the instance's own state.
@@ -21,8 +22,22 @@ pub struct Snapshot<M> {
 
 /// Magic bytes at the start of a serialized FMU state.
 const STATE_MAGIC: &[u8; 8] = b"FMI2RSST";
-/// Version of the serialized FMU state layout; bump it when `Snapshot` changes shape.
-pub const STATE_FORMAT_VERSION: u32 = 1;
+/// Version of the serialized FMU state layout; bump it when `Snapshot` changes shape. Version 2
+/// appends a checksum.
+pub const STATE_FORMAT_VERSION: u32 = 2;
+
+/// FNV-1a, 64 bits (Fowler, Noll and Vo; the parameters of the IETF draft
+/// draft-eastlake-fnv): the checksum at the end of a serialized state. It finds any change of one
+/// byte and almost every other corruption; it is no defence against a state forged on purpose,
+/// which the validation of every value after decoding is.
+fn fnv1a64(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
 
 /// The bincode configuration of serialized FMU states: fixed-width little-endian integers, a size limit,
 /// trailing bytes refused.
@@ -76,10 +91,14 @@ impl<M: Model> Instance<M> {
         codec(u64::MAX)
             .serialize_into(&mut out, s)
             .map_err(|e| e.to_string())?;
+        let sum = fnv1a64(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
         Ok(out)
     }
 
-    /// `fmi2DeSerializeFMUstate`: refuses foreign, corrupt or differently versioned bytes with a reason.
+    /// `fmi2DeSerializeFMUstate`: refuses foreign, corrupt or differently versioned bytes with a
+    /// reason: a wrong checksum, a layout that does not decode, or a decoded state that a set and an
+    /// initialization would not have produced ([`Instance::check_snapshot`]).
     pub fn deserialize_state(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
         let head = STATE_MAGIC.len() + 8;
         if bytes.len() < head || &bytes[..STATE_MAGIC.len()] != STATE_MAGIC {
@@ -103,11 +122,69 @@ impl<M: Model> Instance<M> {
                 self.meta.guid
             ));
         }
-        let payload = &bytes[head + glen..];
+        if bytes.len() < head + glen + 8 {
+            return Err("serialized FMU state is truncated".into());
+        }
+        let (body, sum) = bytes.split_at(bytes.len() - 8);
+        let sum = u64::from_le_bytes(sum.try_into().expect("8 bytes"));
+        if fnv1a64(body) != sum {
+            return Err(
+                "serialized FMU state is corrupt: its checksum does not match its bytes".into(),
+            );
+        }
+        let payload = &body[head + glen..];
         // The size limit bounds every allocation by the length of the bytes we were given, and trailing
         // bytes are refused, so a corrupt length field cannot make us allocate or read past the input.
-        codec(payload.len() as u64)
+        let snap: Snapshot<M> = codec(payload.len() as u64)
             .deserialize(payload)
-            .map_err(|e| format!("serialized FMU state is corrupt: {e}"))
+            .map_err(|e| format!("serialized FMU state is corrupt: {e}"))?;
+        self.check_snapshot(&snap)
+            .map_err(|e| format!("serialized FMU state is invalid: {e}"))?;
+        Ok(snap)
+    }
+
+    /// Is `s` a state that sets and an initialization could have produced? Every Real of the
+    /// variable table finite, every parameter within its range (and > 0 where declared positive),
+    /// every Integer within its range, the times finite and in order, and the model's own
+    /// invariants ([`Model::check_state`]) for a state past initialization.
+    pub fn check_snapshot(&self, s: &Snapshot<M>) -> Result<(), String> {
+        if !s.time.is_finite() || !s.start_time.is_finite() {
+            return Err(format!(
+                "time {} s or start time {} s is not finite",
+                s.time, s.start_time
+            ));
+        }
+        if s.time < s.start_time - super::lifecycle::time_tolerance(s.start_time) {
+            return Err(format!(
+                "time {} s is before the start time {} s",
+                s.time, s.start_time
+            ));
+        }
+        if let Some(stop) = s.stop_time
+            && !(stop.is_finite() && stop >= s.start_time)
+        {
+            return Err(format!(
+                "stop time {stop} s is not finite or before the start time"
+            ));
+        }
+        for v in &self.meta.table.vars {
+            let why = match &v.kind {
+                Kind::Real { get, .. } => f64::refusal(v, &get(&s.model)),
+                Kind::Integer { get, .. } => i32::refusal(v, &get(&s.model)),
+                _ => None,
+            };
+            if let Some(why) = why {
+                // The refusal reads as for a set ("... keeps its value"); keep its first clause.
+                let why = why.split("; ").next().unwrap_or(&why).to_string();
+                return Err(why);
+            }
+        }
+        if matches!(
+            s.state,
+            State::StepComplete | State::StepFailed | State::Terminated
+        ) {
+            s.model.check_state()?;
+        }
+        Ok(())
     }
 }

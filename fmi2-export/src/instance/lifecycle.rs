@@ -7,7 +7,7 @@ use crate::state_machine::Function;
 
 /// Relative tolerance for comparing communication points: importers compute times as `t0 + n h` or by
 /// accumulating `t += h`, which differ in the last bits.
-fn time_tolerance(t: f64) -> f64 {
+pub(super) fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
 
@@ -154,11 +154,29 @@ impl<M: Model> Instance<M> {
             return self.fail(Status::Error, &msg);
         }
         let max_step = self.model.max_step();
-        let n: u64 = if max_step.is_finite() && max_step > 0.0 {
-            ((h / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as u64
+        let substeps = if max_step.is_finite() && max_step > 0.0 {
+            ((h / max_step) * (1.0 - 1e-12)).ceil().max(1.0)
         } else {
-            1
+            1.0
         };
+        let events = self.model.events_in_step(h);
+        // A bound on the work of one call, so that an absurd step (or a corrupt internal step) is
+        // refused at once instead of running for hours or, once the count saturates, forever.
+        let work = substeps + events;
+        if work.is_nan() || work > crate::MAX_STEP_WORK {
+            let what = if events > 0.0 {
+                format!("{substeps} internal steps and {events} model events")
+            } else {
+                format!("{substeps} internal steps of {max_step} s")
+            };
+            let msg = format!(
+                "fmi2DoStep: a communication step of {h} s needs {what}, more than the {:e} one \
+                 call may take: use shorter communication steps",
+                crate::MAX_STEP_WORK
+            );
+            return self.fail(Status::Error, &msg);
+        }
+        let n = substeps as u64;
         let dt = h / n as f64;
         // Start from the importer's own time value so that its clock, not ours, defines the grid.
         let t0 = t;
