@@ -2,7 +2,6 @@
 //! (FMI 2.0 sections 2.1.4 to 2.1.6 and 4.2.2), and the functions this FMU does not provide.
 
 use std::ffi::{c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 
 use super::FMI2_CO_SIMULATION;
@@ -43,7 +42,7 @@ pub unsafe fn instantiate<M: Model>(
     // NUL-terminated strings valid during this call; they are only read before we return.
     let (name, guid, resource_location) =
         unsafe { (cstr(instance_name), cstr(guid), cstr(resource_location)) };
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    let r = super::panics::catch(|| {
         let name_s = name.unwrap_or("").to_string();
         let logger = cb.and_then(|cb| {
             cb.logger.map(|l| CLogger {
@@ -111,7 +110,7 @@ pub unsafe fn instantiate<M: Model>(
             resource_dir,
         });
         Box::into_raw(comp) as Fmi2Component
-    }));
+    });
     r.unwrap_or(std::ptr::null_mut())
 }
 
@@ -126,7 +125,7 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
     // SAFETY: FMI 2.0 section 2.1.5 (fmi2FreeInstance): `c` is the handle fmi2Instantiate returned,
     // i.e. the `Box<Component<M>>` leaked there, and the importer does not use it afterwards.
     let comp = unsafe { Box::from_raw(c as *mut Component<M>) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(comp)));
+    let _ = super::panics::catch(move || drop(comp));
 }
 
 /// `fmi2SetDebugLogging`.

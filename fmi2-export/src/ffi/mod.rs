@@ -4,7 +4,7 @@
 //! `fmi2*` symbols of a model crate, each a one-line call into a generic function here.
 //!
 //! Every function has the same shape (as `fmi2Functions.c` of the Modelica Reference-FMUs): check the
-//! arguments (log and return `fmi2Error` if they are bad), do the work inside `catch_unwind`, return
+//! arguments (log and return `fmi2Error` if they are bad), do the work inside `panics::catch` (caught, logged, never printed), return
 //! the worst status.
 //!
 //! The unsafe code is confined to the small helpers of `raw`, one per kind of pointer operation, and
@@ -13,7 +13,7 @@
 //!
 //! - this file: the C types, the component behind an instance handle, and `with`, the shape shared
 //!   by every entry point (state check from the one table, panic catching, worst status);
-//! - `raw`: the raw-pointer helpers; `logger`: the importer's logger;
+//! - `raw`: the raw-pointer helpers; `logger`: the importer's logger; `panics`: the silent catch;
 //! - `lifecycle`, `values`, `fmu_state`, `status`: the entry points by concern;
 //! - `export`: the `export_fmu!` macro.
 
@@ -24,6 +24,7 @@ mod export;
 mod fmu_state;
 mod lifecycle;
 mod logger;
+mod panics;
 mod raw;
 mod status;
 mod values;
@@ -45,7 +46,6 @@ pub use values::{
 };
 
 use std::ffi::{CString, c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use crate::instance::{Instance, Status};
@@ -96,16 +96,6 @@ pub struct Component<M: Model> {
     pub resource_dir: Option<PathBuf>,
 }
 
-fn panic_text(p: Box<dyn std::any::Any + Send>) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".to_string()
-    }
-}
-
 /// Run `f` on the component if the state machine allows `function` in its present state
 /// ([`Instance::require`]), catching panics. `None` (a NULL instance) is refused with `fmi2Error`:
 /// there is no instance, so no logger to tell.
@@ -121,13 +111,10 @@ fn with<M: Model>(
         Ok(()) => f(comp),
         Err(s) => s,
     };
-    match catch_unwind(AssertUnwindSafe(|| checked(comp))) {
+    match panics::catch(|| checked(comp)) {
         Ok(s) => s as Fmi2Status,
-        Err(p) => {
-            let what = panic_text(p);
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                comp.inst.set_fatal(function.name(), &what)
-            }));
+        Err(what) => {
+            let _ = panics::catch(|| comp.inst.set_fatal(function.name(), &what));
             Status::Fatal as Fmi2Status
         }
     }
