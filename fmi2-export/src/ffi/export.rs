@@ -5,12 +5,12 @@
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        /// The metadata of this FMU, built once per process (read-only afterwards).
+        /// The metadata of this FMU, built for each instance and freed with it. A `static` cache
+        /// would never be freed: Rust runs no destructor of a static when `dlclose` unmaps the
+        /// library, so every load of the FMU would leak it (20-78 kB).
         #[doc(hidden)]
         pub fn __fmi2_meta() -> ::std::sync::Arc<$crate::Meta<$model>> {
-            static META: ::std::sync::OnceLock<::std::sync::Arc<$crate::Meta<$model>>> =
-                ::std::sync::OnceLock::new();
-            ::std::sync::Arc::clone(META.get_or_init(|| ::std::sync::Arc::new($crate::Meta::new())))
+            ::std::sync::Arc::new($crate::Meta::new())
         }
 
         /// The 34 C functions, also reachable from Rust (benchmarks call them through the C ABI).
