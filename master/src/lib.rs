@@ -29,6 +29,7 @@
 pub mod algorithm;
 pub mod condition;
 pub mod domain;
+pub mod elf;
 pub mod engine;
 pub mod error;
 mod exchange;

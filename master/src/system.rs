@@ -297,9 +297,49 @@ fn variable_units(fmu: &[u8]) -> HashMap<String, String> {
     units
 }
 
+/// The FMU's linux64 library checked before anything maps it ([`crate::elf::problem`]).
+fn check_library(fmu: &[u8], model_identifier: &str, label: &str) -> Result<()> {
+    let entry = format!("binaries/linux64/{model_identifier}.so");
+    let mut zip = zip::ZipArchive::new(Cursor::new(fmu)).map_err(|e| {
+        Error::fmu(format!(
+            "the FMU {label} is not a readable zip archive: {e}"
+        ))
+    })?;
+    if zip.index_for_name(&entry).is_none() {
+        let mut platforms: Vec<String> = zip
+            .file_names()
+            .filter_map(|n| n.strip_prefix("binaries/")?.split('/').next())
+            .filter(|p| !p.is_empty())
+            .map(str::to_string)
+            .collect();
+        platforms.sort();
+        platforms.dedup();
+        return Err(Error::fmu(format!(
+            "the FMU {label} has no {entry} (binaries for: {})",
+            if platforms.is_empty() {
+                "none".to_string()
+            } else {
+                platforms.join(", ")
+            }
+        )));
+    }
+    let mut f = zip
+        .by_name(&entry)
+        .map_err(|e| Error::fmu(format!("the FMU {label}: cannot read {entry}: {e}")))?;
+    let mut so = Vec::new();
+    std::io::Read::read_to_end(&mut f, &mut so)
+        .map_err(|e| Error::fmu(format!("the FMU {label}: cannot read {entry}: {e}")))?;
+    match crate::elf::problem(&so) {
+        Some(why) => Err(Error::fmu(format!(
+            "the FMU {label}: {entry} cannot be loaded: {why}"
+        ))),
+        None => Ok(()),
+    }
+}
+
 fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
     let units = variable_units(&bytes);
-    let import: Fmi2Import = fmi::import::new(Cursor::new(bytes))
+    let import: Fmi2Import = fmi::import::new(Cursor::new(&bytes[..]))
         .map_err(|e| Error::fmu(format!("cannot import the FMU {label}: {e}")))?;
     let md = import.model_description();
     let Some(cs) = md.co_simulation.as_ref() else {
@@ -308,6 +348,9 @@ fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
         )));
     };
     let can_handle_variable_step = cs.can_handle_variable_communication_step_size == Some(true);
+    if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+        check_library(&bytes, &cs.model_identifier, &label)?;
+    }
     let mut vars = Vec::new();
     let mut by_name = HashMap::new();
     for sv in &md.model_variables.variables {

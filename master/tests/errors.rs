@@ -757,3 +757,74 @@ fn a_bad_order_flag_is_a_usage_error() {
         assert_eq!(e.message, want);
     }
 }
+
+/// Channel.fmu with its library replaced by `so` (None: removed).
+fn channel_with_library(name: &str, so: Option<&[u8]>) -> std::path::PathBuf {
+    use std::io::{Read, Write};
+    let src = std::fs::File::open(channel_fmu()).unwrap();
+    let mut z = zip::ZipArchive::new(src).unwrap();
+    let p = scratch(name).join("Channel.fmu");
+    let mut w = zip::ZipWriter::new(std::fs::File::create(&p).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    for i in 0..z.len() {
+        let mut f = z.by_index(i).unwrap();
+        let entry = f.name().to_string();
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes).unwrap();
+        if entry == "binaries/linux64/Channel.so" {
+            match so {
+                Some(b) => bytes = b.to_vec(),
+                None => continue,
+            }
+        }
+        w.start_file(entry, opts).unwrap();
+        w.write_all(&bytes).unwrap();
+    }
+    w.finish().unwrap();
+    p
+}
+
+/// A truncated library inside a valid .fmu used to kill the master with SIGBUS when dlopen mapped
+/// segments past the end of the file: now it is refused before it is loaded, naming the file.
+#[test]
+fn a_truncated_or_missing_library_is_refused_before_it_is_loaded() {
+    let so = zip_entry_bytes(&channel_fmu(), "binaries/linux64/Channel.so");
+    for (name, cut, expect) in [
+        ("half", so.len() / 2, "truncated: segment"),
+        ("most", so.len() - 100, "truncated"),
+        ("header", 40, "shorter than an ELF header"),
+    ] {
+        let fmu = channel_with_library(&format!("elf_{name}"), Some(&so[..cut]));
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_landing-master"))
+            .arg(&fmu)
+            .args(["--stop-time", "0.1"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(1),
+            "{name}: exit 1, not a signal: {err}"
+        );
+        assert!(
+            err.contains("binaries/linux64/Channel.so cannot be loaded") && err.contains(expect),
+            "{name}: {err}"
+        );
+        assert!(err.contains("Channel.fmu"), "{name}: names the file: {err}");
+    }
+    let fmu = channel_with_library("elf_missing", None);
+    let e = System::load(&fmu).expect_err("no linux64 library");
+    has(
+        &e,
+        &["has no binaries/linux64/Channel.so", "binaries for: none"],
+    );
+}
+
+fn zip_entry_bytes(path: &std::path::Path, name: &str) -> Vec<u8> {
+    use std::io::Read;
+    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let mut f = z.by_name(name).unwrap();
+    let mut b = Vec::new();
+    f.read_to_end(&mut b).unwrap();
+    b
+}
