@@ -353,7 +353,8 @@ impl<'a> Simulation<'a> {
         self.algorithm.step(&mut self.x, t, dt)?;
         self.x.clock.step += 1;
         let step = self.x.clock.step;
-        let mut stop = false;
+        // An FMU that ended the simulation ends the run after this step (its row is recorded).
+        let mut stop = self.x.ended.is_some();
         for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
             stop |= o.step_complete(&mut self.x, step, t_next)? == Flow::Stop;
         }
@@ -462,6 +463,9 @@ impl<'a> Simulation<'a> {
         }
         if let Some(why) = &self.interrupted {
             summary.stop_reason = StopReason::Interrupted(why.clone());
+        }
+        if let Some(e) = &self.x.ended {
+            summary.stop_reason = StopReason::Terminated(e.clone());
         }
         Ok(summary)
     }

@@ -53,6 +53,8 @@ pub struct Instances<'a> {
     states: Vec<InstState>,
     pub(crate) exchange: Exchange,
     pub(crate) clock: Clock,
+    /// The first instance that ended the simulation (`fmi2Discard` with `fmi2Terminated`).
+    pub(crate) ended: Option<crate::summary::Ended>,
 }
 
 impl<'a> Instances<'a> {
@@ -68,6 +70,7 @@ impl<'a> Instances<'a> {
                 step: 0,
                 stepping: false,
             },
+            ended: None,
         }
     }
 
@@ -216,8 +219,31 @@ impl<'a> Instances<'a> {
     }
 
     /// `fmi2DoStep(t, dt)` of `c`.
+    ///
+    /// `fmi2Discard` with `fmi2Terminated = true` is the FMU's request to end the run, not an error:
+    /// it is kept in [`Instances::ended`] (with `fmi2LastSuccessfulTime` and what the FMU logged),
+    /// the step goes on with the other instances, and the run ends after it.
     pub fn do_step(&mut self, c: usize, t: f64, dt: f64) -> Result<()> {
         let r = ok(self.fmus[c].do_step(t, dt, true), "fmi2DoStep");
+        if let Err((_, Fmi2Error::Discard)) = r
+            && matches!(self.fmus[c].terminated(), Ok(true))
+        {
+            let time = self.fmus[c].last_successful_time().unwrap_or(t + dt);
+            let name = self.sys.components[c].name.clone();
+            let why = crate::fmu_log::take(&name)
+                .into_iter()
+                .map(|l| l.message)
+                .collect::<Vec<_>>()
+                .join("; ");
+            if self.ended.is_none() {
+                self.ended = Some(crate::summary::Ended {
+                    instance: name,
+                    time,
+                    why,
+                });
+            }
+            return Ok(());
+        }
         r.map_err(|e| self.fmi_error(c, e, &format!("(t = {t}, h = {dt})")))
     }
 

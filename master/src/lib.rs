@@ -57,7 +57,7 @@ pub use engine::Simulation;
 pub use error::{Error, ErrorKind, Result};
 pub use options::{Algorithm, Options};
 pub use record::Series;
-pub use summary::{StopReason, Summary};
+pub use summary::{Ended, StopReason, Summary};
 pub use system::System;
 pub use value::{Value, VarType};
 

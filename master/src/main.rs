@@ -23,7 +23,8 @@ containing SystemStructure.ssd, or an .ssd file (its sources are relative to its
 also be a single .fmu: one instance whose variables are named without the instance prefix (as
 FMPy names them), with the FMU's DefaultExperiment, inputs driven by --input-file.
 
-EXIT STATUS: 0 when the run completed (stop time or stop condition), 1 on an error of the system
+EXIT STATUS: 0 when the run completed (stop time, stop condition, or an FMU that ended the
+simulation with fmi2Discard and fmi2Terminated), 1 on an error of the system
 or an FMU, 2 on a usage error, 3 when --timeout stopped the run (the rows recorded so far are in
 the CSV, the summary is printed and written).
 

@@ -17,6 +17,19 @@ pub enum StopReason {
     /// The run was stopped early by its user ([`crate::Simulation::stop_early`], such as the CLI's
     /// `--timeout`); the text says why.
     Interrupted(String),
+    /// An FMU ended the simulation: its `fmi2DoStep` returned `fmi2Discard` with
+    /// `fmi2Terminated = true` (FMI 2.0 section 4.2.3), as FMPy ends a run then.
+    Terminated(Ended),
+}
+
+/// The FMU that ended a run, when and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ended {
+    pub instance: String,
+    /// Its `fmi2LastSuccessfulTime`, s.
+    pub time: f64,
+    /// What it logged with the Discard (empty when nothing).
+    pub why: String,
 }
 
 /// A stop condition that fired.
@@ -107,6 +120,12 @@ impl Summary {
             StopReason::Interrupted(why) => Some(why.clone()),
             _ => None,
         };
+        let terminated = match &self.stop_reason {
+            StopReason::Terminated(e) => Some(serde_json::json!({
+                "instance": e.instance, "time": num(e.time), "message": e.why
+            })),
+            _ => None,
+        };
         serde_json::json!({
             "system": self.system,
             "algorithm": self.algorithm,
@@ -121,8 +140,10 @@ impl Summary {
                 StopReason::StopTime => "stop_time",
                 StopReason::Condition => "condition",
                 StopReason::Interrupted(_) => "interrupted",
+                StopReason::Terminated(_) => "terminated",
             },
             "interrupted": interrupted,
+            "terminated": terminated,
             "fired": self.fired.iter().map(|f| serde_json::json!({
                 "condition": f.condition, "time": num(f.time), "step": f.step
             })).collect::<Vec<_>>(),
@@ -181,6 +202,17 @@ impl fmt::Display for Summary {
                 f,
                 "stop reason       interrupted at t = {} s: {why}",
                 fmt_g(self.end_time)
+            )?,
+            StopReason::Terminated(e) => writeln!(
+                f,
+                "stop reason       instance '{}' ended the simulation at t = {} s{}",
+                e.instance,
+                fmt_g(e.time),
+                if e.why.is_empty() {
+                    String::new()
+                } else {
+                    format!(": {}", e.why)
+                }
             )?,
         }
         writeln!(f, "steps             {}", self.steps)?;

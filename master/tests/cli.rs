@@ -708,3 +708,68 @@ fn the_readme_examples_run() {
     }
     assert!(n >= 8, "{n} examples");
 }
+
+/// An FMU's fmi2Discard with fmi2Terminated = true ends the run normally, as FMPy ends it: exit 0,
+/// the row of the completed step, the landing report, and the summary (text and JSON) names the
+/// instance that ended it, when and why.
+#[test]
+fn an_fmu_that_ends_the_simulation_ends_the_run_with_exit_0_and_the_report() {
+    let out = scratch("cli_terminated");
+    let csv = out.join("landing.csv");
+    let json = out.join("summary.json");
+    let o = cli(&[
+        landing_ssp().to_str().unwrap(),
+        "--set",
+        "aircraft.h_crash=14",
+        "--stop-time",
+        "60",
+        "--output-file",
+        csv.to_str().unwrap(),
+        "--summary-json",
+        json.to_str().unwrap(),
+    ]);
+    let stdout = text(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{stdout}\n{}", text(&o.stderr));
+    assert!(
+        stdout.contains("stop reason       instance 'aircraft' ended the simulation at t = ")
+            && stdout.contains("aircraft hit the ground"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("landing:\n  landed                 no"),
+        "{stdout}"
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(j["stop_reason"], "terminated");
+    assert_eq!(j["terminated"]["instance"], "aircraft");
+    let t_end = j["terminated"]["time"].as_f64().unwrap();
+    assert!(t_end > 1.0 && t_end < 60.0, "{t_end}");
+    assert!(
+        j["terminated"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("below h_crash = 14 m")
+    );
+    // The last row is the step in which the aircraft ended the run.
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    let last: f64 = rows
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    let end = j["end_time"].as_f64().unwrap();
+    assert_eq!(last, end);
+    assert!(
+        last >= t_end && last - t_end < 0.01 + 1e-9,
+        "{last} vs {t_end}"
+    );
+    assert_eq!(
+        j["steps"].as_u64().unwrap() as usize + 1,
+        rows.lines().count() - 1
+    );
+}
