@@ -15,16 +15,23 @@ pub struct TimeGrid {
     pub n_steps: u64,
 }
 
+/// The most communication steps of one run: 2^53, the largest count whose every point `t0 + n h`
+/// is computed from an exactly represented `n` (far beyond any run that ends: at 10^5 steps per
+/// second it is 2,800 years).
+pub const MAX_STEPS: f64 = 9_007_199_254_740_992.0;
+
 /// Number of steps from `t0` to `t_end` with step `h`: the ratio rounded when it is a whole number
-/// to 1e-9 relative, else rounded up (a shorter last step).
+/// to 1e-9 relative, else rounded up (a shorter last step); at least one (a span shorter than the
+/// step is one step of the span).
 pub(crate) fn num_steps(t0: f64, t_end: f64, h: f64) -> u64 {
     let ratio = (t_end - t0) / h;
     let r = ratio.round();
-    if (ratio - r).abs() <= 1e-9 * r.max(1.0) {
-        r as u64
+    let n = if (ratio - r).abs() <= 1e-9 * r.max(1.0) {
+        r
     } else {
-        ratio.ceil() as u64
-    }
+        ratio.ceil()
+    };
+    n.max(1.0) as u64
 }
 
 impl TimeGrid {
@@ -64,11 +71,27 @@ impl TimeGrid {
             return Err(Error::usage("start and stop time must be finite"));
         }
         if !(h.is_finite() && h > 0.0) {
-            return Err(Error::usage(format!("step size {h} s must be > 0")));
+            return Err(Error::usage(format!("step size {h:?} s must be > 0")));
         }
         if t_end <= t0 {
             return Err(Error::usage(format!(
-                "stop time {t_end} s must be after the start time {t0} s"
+                "stop time {t_end:?} s must be after the start time {t0:?} s"
+            )));
+        }
+        let ratio = (t_end - t0) / h;
+        if ratio.is_nan() || ratio > MAX_STEPS {
+            return Err(Error::usage(format!(
+                "step size {h:?} s from {t0:?} s to {t_end:?} s is {ratio:.3e} steps, more than \
+                 the {MAX_STEPS:.3e} a run can count: give a larger --step-size or a shorter span"
+            )));
+        }
+        // Distinct communication points: h well above the rounding of the largest time (FMUs
+        // compare communication points with a relative tolerance of 1e-9).
+        let t_max = t0.abs().max(t_end.abs());
+        if h < 1e-12 * t_max {
+            return Err(Error::usage(format!(
+                "step size {h:?} s is below 1e-12 of the time {t_max:?} s: the communication \
+                 points would not be distinct in double precision"
             )));
         }
         let n_steps = num_steps(t0, t_end, h);
@@ -82,7 +105,8 @@ impl TimeGrid {
                 .map(|c| c.name.as_str())
                 .collect();
             warnings.push(format!(
-                "the stop time is not a whole number of steps: the last step is {last} s{}",
+                "the stop time is not a whole number of steps: the last step is {} s{}",
+                crate::summary::fmt_g(last),
                 if rigid.is_empty() {
                     String::new()
                 } else {
@@ -115,5 +139,9 @@ mod tests {
         assert_eq!(num_steps(0.0, 60.0, 0.01), 6000);
         assert_eq!(num_steps(0.0, 1.05, 0.1), 11);
         assert_eq!(num_steps(1.0, 1.3, 0.1), 3);
+        // A span shorter than the step: one step (it was 0 for a step >= 1e9 spans).
+        assert_eq!(num_steps(0.0, 1.0, 1e9), 1);
+        assert_eq!(num_steps(0.0, 1.0, 1e300), 1);
+        assert_eq!(num_steps(0.0, 1.0, 2.0), 1);
     }
 }

@@ -773,3 +773,87 @@ fn an_fmu_that_ends_the_simulation_ends_the_run_with_exit_0_and_the_report() {
         rows.lines().count() - 1
     );
 }
+
+/// `cli` with a deadline: a run that has not ended within `limit` is killed and the test fails (a
+/// hang detector, not a speed target).
+fn cli_within(args: &[&str], limit: std::time::Duration) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_landing-master"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            panic!("landing-master {args:?} did not end within {limit:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+/// Time grids at the edges: a step longer than the span is one step of the span (it sent h = 0
+/// after a negative 20-digit "last step"), and a step count that cannot be counted or points that
+/// are not distinct are usage errors (they ran forever), with short numbers in the messages.
+#[test]
+fn absurd_time_grids_are_one_step_or_a_usage_error() {
+    let fmu = channel_fmu();
+    let fmu = fmu.to_str().unwrap();
+    let out = scratch("cli_grid");
+    let csv = out.join("one.csv");
+    let limit = std::time::Duration::from_secs(60);
+    let o = cli_within(
+        &[
+            fmu,
+            "--step-size",
+            "1e9",
+            "--stop-time",
+            "1",
+            "--output-file",
+            csv.to_str().unwrap(),
+        ],
+        limit,
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("steps             1\n"));
+    assert!(
+        text(&o.stderr).contains("the last step is 1 s"),
+        "{}",
+        text(&o.stderr)
+    );
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    let times: Vec<&str> = rows
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(times, ["0", "1"]);
+    for (args, expect) in [
+        (
+            &["--step-size", "1e-300", "--stop-time", "1"][..],
+            "step size 1e-300 s from 0.0 s to 1.0 s is 1.000e300 steps",
+        ),
+        (&["--stop-time", "1e300"][..], "is 1.000e302 steps"),
+        (
+            &[
+                "--start-time",
+                "1e9",
+                "--stop-time",
+                "1000000001",
+                "--step-size",
+                "1e-8",
+            ][..],
+            "would not be distinct in double precision",
+        ),
+    ] {
+        let mut a = vec![fmu];
+        a.extend_from_slice(args);
+        let o = cli_within(&a, limit);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(expect), "{args:?}: {err}");
+        assert!(err.len() < 300, "{args:?}: a short message: {err}");
+    }
+}
