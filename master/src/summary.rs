@@ -72,6 +72,14 @@ pub struct Summary {
 }
 
 /// Compact number formatting for people (`42.37`, `1.2e-9`, `7964`).
+/// A number for a message, exact and short: Rust's `Display` ("0", "0.01", "-0.1") unless it is
+/// longer than 24 characters (1e-300 written out has 300 digits), then the shortest round-trip
+/// form with an exponent (`Debug`: "1e-300", "1e300").
+pub fn fmt_exact(x: f64) -> String {
+    let d = format!("{x}");
+    if d.len() <= 24 { d } else { format!("{x:?}") }
+}
+
 pub fn fmt_g(x: f64) -> String {
     if !x.is_finite() {
         return format!("{x}");

@@ -3,6 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::options::Options;
+use crate::summary::fmt_exact;
 use crate::system::System;
 
 /// The communication points of a run.
@@ -71,18 +72,26 @@ impl TimeGrid {
             return Err(Error::usage("start and stop time must be finite"));
         }
         if !(h.is_finite() && h > 0.0) {
-            return Err(Error::usage(format!("step size {h:?} s must be > 0")));
+            return Err(Error::usage(format!(
+                "step size {} s must be > 0",
+                fmt_exact(h)
+            )));
         }
         if t_end <= t0 {
             return Err(Error::usage(format!(
-                "stop time {t_end:?} s must be after the start time {t0:?} s"
+                "stop time {} s must be after the start time {} s",
+                fmt_exact(t_end),
+                fmt_exact(t0)
             )));
         }
         let ratio = (t_end - t0) / h;
         if ratio.is_nan() || ratio > MAX_STEPS {
             return Err(Error::usage(format!(
-                "step size {h:?} s from {t0:?} s to {t_end:?} s is {ratio:.3e} steps, more than \
-                 the {MAX_STEPS:.3e} a run can count: give a larger --step-size or a shorter span"
+                "step size {} s from {} s to {} s is {ratio:.3e} steps, more than the {MAX_STEPS:.3e} \
+                 a run can count: give a larger --step-size or a shorter span",
+                fmt_exact(h),
+                fmt_exact(t0),
+                fmt_exact(t_end)
             )));
         }
         // Distinct communication points: h well above the rounding of the largest time (FMUs
@@ -90,8 +99,10 @@ impl TimeGrid {
         let t_max = t0.abs().max(t_end.abs());
         if h < 1e-12 * t_max {
             return Err(Error::usage(format!(
-                "step size {h:?} s is below 1e-12 of the time {t_max:?} s: the communication \
-                 points would not be distinct in double precision"
+                "step size {} s is below 1e-12 of the time {} s: the communication points would \
+                 not be distinct in double precision",
+                fmt_exact(h),
+                fmt_exact(t_max)
             )));
         }
         let n_steps = num_steps(t0, t_end, h);

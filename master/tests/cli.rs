@@ -833,7 +833,7 @@ fn absurd_time_grids_are_one_step_or_a_usage_error() {
     for (args, expect) in [
         (
             &["--step-size", "1e-300", "--stop-time", "1"][..],
-            "step size 1e-300 s from 0.0 s to 1.0 s is 1.000e300 steps",
+            "step size 1e-300 s from 0 s to 1 s is 1.000e300 steps",
         ),
         (&["--stop-time", "1e300"][..], "is 1.000e302 steps"),
         (
