@@ -286,6 +286,8 @@ fn resolve_run(a: RunArgs) -> Result<RunCli, Error> {
     o.stop_when = a.stop_when;
     o.scenario = a.scenario;
     o.input_file = a.input_file;
+    // The CLI writes rows to the output file and never reads them back.
+    o.keep_series = false;
     o.output_file = a.output_file;
     o.record = a.record;
     o.record_all_outputs = a.record_all_outputs;

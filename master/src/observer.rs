@@ -67,6 +67,8 @@ pub struct Recorder {
     decimation: u64,
     rows_written: usize,
     last_row_step: Option<u64>,
+    /// Keep rows in `series` (only when something is recorded and the options ask for it).
+    keep: bool,
 }
 
 impl Recorder {
@@ -76,8 +78,10 @@ impl Recorder {
         output_file: Option<PathBuf>,
         h: f64,
         decimation: u64,
+        keep_series: bool,
     ) -> Recorder {
         Recorder {
+            keep: keep_series && !vars.is_empty(),
             series: Series::new(
                 vars.iter().map(|r| sys.name_of(*r)).collect(),
                 vars.iter().map(|r| sys.var(*r).ty).collect(),
@@ -111,7 +115,9 @@ impl Recorder {
 
     fn row(&mut self, x: &mut Instances, step: u64, t: f64) -> Result<()> {
         x.read(&mut self.probe)?;
-        self.series.push(t, &self.probe.values);
+        if self.keep {
+            self.series.push(t, &self.probe.values);
+        }
         if let Some(csv) = &mut self.csv {
             csv.row(t, &self.probe.values)?;
         }

@@ -80,6 +80,10 @@ pub struct Options {
     /// Record every Nth step (plus the first and the last row). At least 1.
     pub decimation: u64,
     pub output_file: Option<PathBuf>,
+    /// Keep the recorded rows in memory ([`crate::Simulation::series`]); the CLI, which only
+    /// writes them to the output file, turns it off so that its memory does not grow with the run.
+    /// Nothing is kept when nothing is recorded.
+    pub keep_series: bool,
     /// Print the order, the lagged edges and every applied event to stderr.
     pub verbose: bool,
 }
@@ -101,6 +105,7 @@ impl Default for Options {
             record_all_outputs: false,
             decimation: 1,
             output_file: None,
+            keep_series: true,
             verbose: false,
         }
     }

@@ -153,3 +153,47 @@ fn an_input_file_may_not_drive_a_connected_input() {
         "{e}"
     );
 }
+
+/// Memory does not grow with the step count: nothing recorded keeps no rows (it kept 8 bytes of
+/// time per step), and with `keep_series` off (the CLI) the rows go only to the file.
+#[test]
+fn rows_are_kept_only_when_recorded_and_asked_for() {
+    let sys = channel();
+    let (_, series) = run(
+        &sys,
+        Options {
+            stop_time: Some(5.0),
+            ..opts()
+        },
+    );
+    assert_eq!(series.len(), 0, "no variable recorded, no row kept");
+    let csv = scratch("keep_series").join("out.csv");
+    let mut sim = Simulation::new(
+        &sys,
+        Options {
+            stop_time: Some(5.0),
+            record: vec!["out_x".into()],
+            output_file: Some(csv.clone()),
+            keep_series: false,
+            ..opts()
+        },
+    )
+    .unwrap();
+    let summary = sim.run().unwrap();
+    assert_eq!(sim.series().len(), 0);
+    assert_eq!(summary.rows_written, 501);
+    assert_eq!(std::fs::read_to_string(&csv).unwrap().lines().count(), 502);
+    let (_, kept) = run(
+        &sys,
+        Options {
+            stop_time: Some(5.0),
+            record: vec!["out_x".into()],
+            ..opts()
+        },
+    );
+    assert_eq!(
+        kept.len(),
+        501,
+        "the library keeps what it records by default"
+    );
+}
