@@ -7,6 +7,8 @@
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::{Duration, Instant};
 
 use clap::error::{ContextKind, ContextValue, ErrorKind as ClapErrorKind};
@@ -16,6 +18,34 @@ use landing_master::{Algorithm, Error, ErrorKind, Options, Simulation, System};
 
 /// Exit status of a run stopped by `--timeout`.
 const EXIT_TIMEOUT: u8 = 3;
+/// Exit status of a run ended by SIGINT, SIGTERM or SIGHUP (128 + SIGINT, the shells' convention).
+const EXIT_SIGNAL: u8 = 130;
+
+/// Catch SIGINT, SIGTERM and SIGHUP: the first one sets the returned counter, which the step loop
+/// reads between steps to end the run cleanly (FMUs freed, their extracted folders removed, the
+/// rows so far written); a second one exits at once (a step that does not return).
+fn catch_signals() -> Arc<AtomicU32> {
+    let count = Arc::new(AtomicU32::new(0));
+    let c = Arc::clone(&count);
+    // A failure (another handler already installed, as in a test harness) leaves the default.
+    let _ = ctrlc::set_handler(move || {
+        if c.fetch_add(1, Ordering::SeqCst) >= 1 {
+            std::process::exit(i32::from(EXIT_SIGNAL));
+        }
+    });
+    count
+}
+
+/// How the step loop ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Ending {
+    /// Stop time, stop condition, or an FMU that ended the simulation.
+    Completed,
+    /// `--timeout`.
+    Timeout,
+    /// SIGINT, SIGTERM or SIGHUP.
+    Signal,
+}
 
 const AFTER_HELP: &str = "\
 SYSTEM is a .ssp archive (SystemStructure.ssd at its root, FMUs under resources/), a folder
@@ -26,7 +56,8 @@ FMPy names them), with the FMU's DefaultExperiment, inputs driven by --input-fil
 EXIT STATUS: 0 when the run completed (stop time, stop condition, or an FMU that ended the
 simulation with fmi2Discard and fmi2Terminated), 1 on an error of the system
 or an FMU, 2 on a usage error, 3 when --timeout stopped the run (the rows recorded so far are in
-the CSV, the summary is printed and written).
+the CSV, the summary is printed and written), 130 when SIGINT (Ctrl-C), SIGTERM or SIGHUP stopped
+it between two steps (the same, and the extracted FMUs are removed; a second signal exits at once).
 
 EXAMPLES:
     landing-master fmus/Landing.ssp --stop-time 120 --stop-when ugv.landed --stop-when ugv.crashed \\
@@ -447,21 +478,29 @@ impl Progress {
     }
 }
 
-/// Initialize and step to the end, or until the wall-clock limit; `Ok(true)` when the limit
-/// stopped the run.
-fn step_all(sim: &mut Simulation, cli: &RunCli, start: Instant) -> Result<bool, Error> {
+/// Initialize and step to the end, or until the wall-clock limit or a signal.
+fn step_all(
+    sim: &mut Simulation,
+    cli: &RunCli,
+    start: Instant,
+    signals: &AtomicU32,
+) -> Result<Ending, Error> {
     let mut progress = Progress::new(cli.progress, start);
     let over = |limit: Option<Duration>| limit.is_some_and(|l| start.elapsed() >= l);
     let r = (|| {
         sim.initialize()?;
         loop {
+            if signals.load(Ordering::SeqCst) > 0 {
+                sim.stop_early("a signal (SIGINT, SIGTERM or SIGHUP)")?;
+                return Ok(Ending::Signal);
+            }
             if over(cli.timeout) {
                 let l = cli.timeout.unwrap_or_default().as_secs_f64();
                 sim.stop_early(&format!("the wall-clock limit --timeout {} s", fmt_g(l)))?;
-                return Ok(true);
+                return Ok(Ending::Timeout);
             }
             if !sim.step()? {
-                return Ok(false);
+                return Ok(Ending::Completed);
             }
             progress.update(sim);
         }
@@ -472,6 +511,7 @@ fn step_all(sim: &mut Simulation, cli: &RunCli, start: Instant) -> Result<bool, 
 
 fn run(cli: &RunCli) -> Result<ExitCode, Error> {
     let start = Instant::now();
+    let signals = catch_signals();
     let warn = cli.log_level >= LogLevel::Warning;
     let system = System::load(&cli.system)?;
     if warn {
@@ -487,8 +527,8 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
             eprintln!("landing-master: warning: {w}");
         }
     }
-    let stepped = step_all(&mut sim, cli, start);
-    let timed_out = match stepped {
+    let stepped = step_all(&mut sim, cli, start, &signals);
+    let ending = match stepped {
         Ok(t) => t,
         Err(mut e) => {
             if let Some(p) = &cli.options.output_file
@@ -509,15 +549,25 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
     if let Some(p) = &cli.summary_json {
         write_json(p, &summary.to_json())?;
     }
-    if timed_out {
-        let kept = match &cli.options.output_file {
-            Some(p) => format!(
-                "; the {} rows recorded are in {}",
-                sim.rows_written(),
-                p.display()
-            ),
-            None => String::new(),
-        };
+    let kept = match &cli.options.output_file {
+        Some(p) => format!(
+            "; the {} rows recorded are in {}",
+            sim.rows_written(),
+            p.display()
+        ),
+        None => String::new(),
+    };
+    if ending == Ending::Signal {
+        eprintln!(
+            "landing-master: interrupted by a signal at t = {} s (step {} of {}); the run stopped \
+             there{kept}",
+            fmt_g(sim.time()),
+            sim.steps_taken(),
+            sim.num_steps()
+        );
+        return Ok(ExitCode::from(EXIT_SIGNAL));
+    }
+    if ending == Ending::Timeout {
         eprintln!(
             "landing-master: error: the wall-clock limit --timeout {} s was reached at t = {} s \
              (step {} of {}); the run stopped there{kept}",

@@ -857,3 +857,54 @@ fn absurd_time_grids_are_one_step_or_a_usage_error() {
         assert!(err.len() < 300, "{args:?}: a short message: {err}");
     }
 }
+
+/// SIGINT and SIGTERM end a run between two steps: the summary is printed, the rows so far are in
+/// the file, exit status 130, and the FMUs' extracted folders are gone (they stayed in the temp
+/// folder when the signal killed the master).
+#[test]
+fn a_signal_ends_the_run_cleanly_and_removes_the_extracted_fmus() {
+    for signal in ["INT", "TERM"] {
+        let tmp = scratch(&format!("cli_signal_{signal}"));
+        let csv = tmp.join("rows.csv");
+        let tmpdir = tmp.join("tmp");
+        std::fs::create_dir_all(&tmpdir).unwrap();
+        let child = Command::new(env!("CARGO_BIN_EXE_landing-master"))
+            .args([landing_ssp().to_str().unwrap(), "--stop-time", "100000"])
+            .args(["--output-file", csv.to_str().unwrap()])
+            .env("TMPDIR", &tmpdir)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait until the run is stepping (rows are being written).
+        let start = std::time::Instant::now();
+        while std::fs::metadata(&csv).map(|m| m.len()).unwrap_or(0) < 10_000 {
+            assert!(start.elapsed().as_secs() < 60, "the run did not start");
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        assert!(
+            std::fs::read_dir(&tmpdir).unwrap().count() > 0,
+            "the FMUs are extracted under TMPDIR while the run is going"
+        );
+        let k = Command::new("kill")
+            .args([format!("-{signal}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(k.success());
+        let o = child.wait_with_output().unwrap();
+        let (out, err) = (text(&o.stdout), text(&o.stderr));
+        assert_eq!(o.status.code(), Some(130), "SIG{signal}: {out}\n{err}");
+        assert!(
+            out.contains("stop reason       interrupted at t = "),
+            "{out}"
+        );
+        assert!(err.contains("interrupted by a signal at t = "), "{err}");
+        let left: Vec<_> = std::fs::read_dir(&tmpdir).unwrap().collect();
+        assert!(
+            left.is_empty(),
+            "SIG{signal}: left in the temp folder: {left:?}"
+        );
+        let rows = std::fs::read_to_string(&csv).unwrap();
+        assert!(rows.lines().count() > 2 && rows.ends_with('\n'));
+    }
+}
