@@ -140,6 +140,7 @@ pub fn parse_ssd(text: &str, file: &str) -> Result<Ssd> {
             root.line, root.name
         )));
     }
+    check_version(&root, file, "ssd:SystemStructureDescription")?;
     let name = root.attr("name").unwrap_or("").to_string();
     let system = root.child("System").ok_or_else(|| {
         Error::system(format!(
@@ -404,7 +405,26 @@ pub fn parse_ssv(text: &str, file: &str) -> Result<ParameterSet> {
             root.line, root.name
         )));
     }
+    check_version(&root, file, "ssv:ParameterSet")?;
     parameter_set_from(&root, file, file)
+}
+
+/// The `version` attribute (required by the SSP schemas) must be an SSP 1.x version: "1.0", or a
+/// maintenance release such as "1.0.1"; SSP 2.0 and anything else is refused with a clear message
+/// (it used to be accepted silently).
+fn check_version(root: &Element, file: &str, what: &str) -> Result<()> {
+    match root.attr("version") {
+        Some(v) if v == "1.0" || v.starts_with("1.0.") => Ok(()),
+        Some(v) => Err(Error::system(format!(
+            "{file} line {}: <{what}> version=\"{v}\" is not supported: landing-master reads SSP \
+             1.0 (version=\"1.0\")",
+            root.line
+        ))),
+        None => Err(Error::system(format!(
+            "{file} line {}: <{what}> has no version attribute (SSP 1.0 requires version=\"1.0\")",
+            root.line
+        ))),
+    }
 }
 
 fn parameter_set_from(set: &Element, file: &str, origin: &str) -> Result<ParameterSet> {

@@ -97,7 +97,7 @@ impl Value {
 impl fmt::Display for Value {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Value::Real(x) => write!(f, "{x}"),
+            Value::Real(x) => write!(f, "{}", crate::summary::fmt_exact(*x)),
             Value::Integer(i) => write!(f, "{i}"),
             Value::Boolean(b) => write!(f, "{b}"),
             Value::String(s) => write!(f, "\"{s}\""),

@@ -828,3 +828,73 @@ fn zip_entry_bytes(path: &std::path::Path, name: &str) -> Vec<u8> {
     f.read_to_end(&mut b).unwrap();
     b
 }
+
+/// SSD and SSV files of a version other than SSP 1.0 are refused with a clear message (a
+/// version="9.9" was accepted silently).
+#[test]
+fn an_unsupported_ssp_version_is_refused() {
+    let text = data("series.ssd");
+    let tag = "<ssd:SystemStructureDescription version=\"1.0\"";
+    assert!(text.contains(tag));
+    let bad = text.replacen(tag, "<ssd:SystemStructureDescription version=\"9.9\"", 1);
+    let e = load_err("ssd_version", &bad);
+    has(
+        &e,
+        &[
+            "SystemStructure.ssd line",
+            "<ssd:SystemStructureDescription> version=\"9.9\" is not supported",
+            "reads SSP 1.0",
+        ],
+    );
+    let none = text.replacen(tag, "<ssd:SystemStructureDescription", 1);
+    let e = load_err("ssd_no_version", &none);
+    has(&e, &["has no version attribute"]);
+    let sys = load_folder("ssv_version", "series.ssd");
+    let ssv = scratch("ssv_version_file").join("p.ssv");
+    std::fs::write(
+        &ssv,
+        data("b.ssv").replacen(
+            "<ssv:ParameterSet version=\"1.0\"",
+            "<ssv:ParameterSet version=\"2.0\"",
+            1,
+        ),
+    )
+    .unwrap();
+    let e = sys.load_ssv(&ssv).unwrap_err();
+    has(
+        &e,
+        &[
+            "p.ssv line",
+            "<ssv:ParameterSet> version=\"2.0\" is not supported",
+        ],
+    );
+}
+
+/// Absurd numbers in messages stay short: 1e300 is written 1e300, not 301 digits, in the
+/// master's lines and in the FMU's (the layer shortens long numbers in every log message).
+#[test]
+fn absurd_values_are_written_short_in_messages() {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_landing-master"))
+        .arg(channel_fmu())
+        .args([
+            "--set",
+            "delay=1e300",
+            "--stop-time",
+            "1",
+            "--log-level",
+            "info",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("set delay = 1e300 (--set"), "{err}");
+    assert!(
+        err.contains("parameter delay = 1e300 s"),
+        "the FMU's line: {err}"
+    );
+    assert!(
+        !err.contains("00000000000000000000"),
+        "no long digit runs: {err}"
+    );
+}

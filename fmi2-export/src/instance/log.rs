@@ -22,6 +22,45 @@ pub enum Sink {
 /// A logger callback: status, category, message.
 pub type LogCallback = Box<dyn FnMut(Status, LogCategory, &str) + Send>;
 
+/// Decimal numbers longer than this many characters are rewritten by [`shorten_numbers`].
+const LONG_NUMBER: usize = 24;
+
+/// `message` with every decimal number written out in more than 24 characters (Rust's `Display`
+/// of 1e300 has 301 digits, of 1e-300 302) replaced by its shortest round-trip form with an
+/// exponent (`1e300`): the messages of the layer and of every model are formatted with `{}`, and
+/// a user's absurd value must not turn one log line into a screenful of digits.
+pub fn shorten_numbers(message: &str) -> std::borrow::Cow<'_, str> {
+    let b = message.as_bytes();
+    let is_num = |c: u8| c.is_ascii_digit() || c == b'.';
+    let mut out = String::new();
+    let mut last = 0;
+    let mut i = 0;
+    while i < b.len() {
+        if b[i].is_ascii_digit() && (i == 0 || !is_num(b[i - 1])) {
+            let start = if i > 0 && b[i - 1] == b'-' { i - 1 } else { i };
+            let mut j = i;
+            while j < b.len() && is_num(b[j]) {
+                j += 1;
+            }
+            if j - start > LONG_NUMBER
+                && let Ok(x) = message[start..j].parse::<f64>()
+            {
+                out.push_str(&message[last..start]);
+                out.push_str(&format!("{x:?}"));
+                last = j;
+            }
+            i = j;
+        } else {
+            i += 1;
+        }
+    }
+    if last == 0 {
+        return std::borrow::Cow::Borrowed(message);
+    }
+    out.push_str(&message[last..]);
+    std::borrow::Cow::Owned(out)
+}
+
 /// Most records kept by a memory sink; older ones are dropped so that a long run cannot exhaust memory.
 const MEMORY_SINK_LIMIT: usize = 10_000;
 
@@ -40,6 +79,7 @@ impl<M: Model> Instance<M> {
         if !(self.log_enabled[category as usize] || all && status == Status::Ok) {
             return;
         }
+        let message = &*shorten_numbers(message);
         match &mut self.sink {
             Sink::Memory(v) => {
                 if v.len() >= MEMORY_SINK_LIMIT {
@@ -96,5 +136,26 @@ impl<M: Model> Instance<M> {
             self.log_enabled[i] = on;
         }
         Status::Ok
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::shorten_numbers;
+
+    #[test]
+    fn long_numbers_are_shortened_and_others_kept() {
+        let big = format!("parameter delay = {} s exceeds max_delay = 10 s", 1e300);
+        assert_eq!(
+            shorten_numbers(&big),
+            "parameter delay = 1e300 s exceeds max_delay = 10 s"
+        );
+        let small = format!("dt = {} s, t = {}", -1e-300, 0.1 + 0.2);
+        assert_eq!(
+            shorten_numbers(&small),
+            "dt = -1e-300 s, t = 0.30000000000000004"
+        );
+        let plain = "GUID {1dd37b8e-a755-8253-91df-0fdc38f884fe} at t = 20.737 s, n = 12345678";
+        assert_eq!(shorten_numbers(plain), plain);
     }
 }
