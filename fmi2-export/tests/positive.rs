@@ -73,8 +73,13 @@ fn non_positive_values_are_refused_at_set_and_the_value_is_kept() {
     for bad in [0.0, -0.0, -1.0, -1e-300] {
         assert_eq!(i.set("tau", bad), Status::Error, "tau = {bad}");
         let msg = last_log(&i);
+        // Messages write a number longer than 24 characters in its exponent form (-1e-300).
+        let shown = match format!("{bad}") {
+            d if d.len() > 24 => format!("{bad:?}"),
+            d => d,
+        };
         assert!(
-            msg.contains(&format!("parameter tau = {bad} s must be > 0")),
+            msg.contains(&format!("parameter tau = {shown} s must be > 0")),
             "{msg}"
         );
         assert!(msg.contains("tau keeps its value"), "{msg}");
