@@ -411,3 +411,70 @@ fn a_foreign_serialized_state_is_refused() {
         assert!(logged(&format!("foreign-{id}"), "belongs to GUID"));
     }
 }
+
+/// Arrays that are valid memory but not aligned for their type (a C importer may pass a pointer
+/// into a packed buffer): read and written element by element, with the same values as aligned
+/// arrays, and nvr = 0 with any pointers is a no-op.
+#[test]
+fn misaligned_value_arrays_read_and_write_the_same_values() {
+    capture_logs();
+    for (id, _) in fmu_list() {
+        let fmu = Fmu::load(&id);
+        let b: binding::Fmi2Binding = fmu.import.binding(&id).expect("binding");
+        let cb = CallbackFunctions::default();
+        let guid = CString::new(fmu.import.model_description().guid.clone()).unwrap();
+        let name = CString::new(format!("misaligned-{id}")).unwrap();
+        let (in_vr, _, start) = fmu.real_inputs[0].clone();
+        let out_vrs: Vec<u32> = fmu.reals.iter().map(|(vr, _)| *vr).collect();
+        let n = out_vrs.len();
+        unsafe {
+            let c = b.fmi2Instantiate(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &cb as *const _ as _,
+                0,
+                0,
+            );
+            assert!(!c.is_null());
+            assert_eq!(b.fmi2SetupExperiment(c, 0, 0.0, fmu.start, 0, 0.0), 0);
+            assert_eq!(b.fmi2EnterInitializationMode(c), 0);
+            assert_eq!(b.fmi2ExitInitializationMode(c), 0);
+            // A value and a value reference at odd addresses inside byte buffers.
+            let mut vbuf = vec![0u8; 8 * (n + 1) + 1];
+            let mut rbuf = vec![0u8; 4 * (n + 1) + 1];
+            let vp = vbuf.as_mut_ptr().add(1) as *mut f64;
+            let rp = rbuf.as_mut_ptr().add(1) as *mut u32;
+            assert!(!vp.is_aligned() && !rp.is_aligned());
+            let x = start + 0.25;
+            rp.write_unaligned(in_vr);
+            vp.write_unaligned(x);
+            assert_eq!(b.fmi2SetReal(c, rp, 1, vp), 0, "{id}: misaligned set");
+            for (i, vr) in out_vrs.iter().enumerate() {
+                rp.add(i).write_unaligned(*vr);
+            }
+            assert_eq!(b.fmi2GetReal(c, rp, n, vp), 0, "{id}: misaligned get");
+            let got: Vec<f64> = (0..n).map(|i| vp.add(i).read_unaligned()).collect();
+            let mut aligned = vec![0.0; n];
+            assert_eq!(
+                b.fmi2GetReal(c, out_vrs.as_ptr(), n, aligned.as_mut_ptr()),
+                0
+            );
+            assert_eq!(
+                got.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                aligned.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                "{id}"
+            );
+            let k = out_vrs
+                .iter()
+                .position(|vr| *vr == in_vr)
+                .expect("the input is read back");
+            assert_eq!(aligned[k], x, "{id}: the misaligned set took effect");
+            // nvr = 0: nothing read or written, whatever the pointers.
+            assert_eq!(b.fmi2GetReal(c, rp, 0, vp), 0);
+            assert_eq!(b.fmi2SetReal(c, std::ptr::null(), 0, std::ptr::null()), 0);
+            b.fmi2FreeInstance(c);
+        }
+    }
+}

@@ -1,6 +1,7 @@
 //! Loading and unloading an FMU leaves nothing behind: no definitely-lost bytes under valgrind over
 //! 20 load/instantiate/free/unload cycles of each packaged FMU, and a resident set that stays flat
-//! over 100 cycles (`src/bin/load_cycle.rs` does the cycles with dlopen/dlclose).
+//! over 100 cycles (`src/bin/load_cycle.rs` does the cycles with dlopen/dlclose); and one full
+//! landing under valgrind without a memory error.
 
 use std::process::Command;
 
@@ -86,4 +87,34 @@ fn resident_set_stays_flat_over_100_load_cycles() {
         );
         std::fs::remove_dir_all(so.parent().unwrap()).ok();
     }
+}
+
+/// One full default landing (43.5 s simulated, six instances) in our master under valgrind's
+/// memcheck: no invalid read or write, no use of uninitialised memory, in the master or any FMU.
+#[test]
+fn a_full_landing_under_valgrind_has_no_memory_error() {
+    let master = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("landing-master");
+    assert!(master.is_file(), "{} is missing", master.display());
+    let out = Command::new("valgrind")
+        .args(["--error-exitcode=9", "--leak-check=no"])
+        .arg(&master)
+        .arg(root().join("fmus/Landing.ssp"))
+        .args(["--stop-time", "60", "--stop-when", "ugv.landed"])
+        .output()
+        .expect("valgrind must be installed: scripts/setup does it");
+    let err = String::from_utf8_lossy(&out.stderr);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && err.contains("ERROR SUMMARY: 0 errors from 0 contexts"),
+        "valgrind ({}): {}",
+        out.status,
+        err.lines().rev().take(20).collect::<Vec<_>>().join("\n")
+    );
+    assert!(stdout.contains("'ugv.landed' at t = 43.48 s"), "{stdout}");
 }

@@ -186,6 +186,10 @@ fn random_call(
                 f64::INFINITY,
                 1e-9,
                 0.3,
+                // Absurd steps: refused at once (the bound on the work of one call).
+                1e300,
+                f64::MAX,
+                1e7,
             ]);
             ("fmi2DoStep", ok(inst.do_step(t, h, true)))
         }
@@ -207,17 +211,35 @@ fn random_call(
                 let k = rng.below(saved.len());
                 match inst.serialize_fmu_state(&saved[k]) {
                     Ok(mut bytes) => {
-                        // Corrupt one byte, truncate, or keep the bytes as they are.
-                        match rng.below(3) {
+                        let original = bytes.clone();
+                        // Flip a bit, change a byte, truncate, overwrite a tail with noise, append
+                        // bytes, or keep the bytes as they are.
+                        match rng.below(6) {
                             0 if !bytes.is_empty() => {
                                 let i = rng.below(bytes.len());
                                 bytes[i] ^= 1 << rng.below(8);
                             }
-                            1 => bytes.truncate(rng.below(bytes.len() + 1)),
+                            1 if !bytes.is_empty() => {
+                                let i = rng.below(bytes.len());
+                                bytes[i] = bytes[i].wrapping_add(1 + rng.below(255) as u8);
+                            }
+                            2 => bytes.truncate(rng.below(bytes.len() + 1)),
+                            3 if !bytes.is_empty() => {
+                                let i = rng.below(bytes.len());
+                                for b in &mut bytes[i..] {
+                                    *b = rng.next() as u8;
+                                }
+                            }
+                            4 => bytes.extend((0..1 + rng.below(16)).map(|_| rng.next() as u8)),
                             _ => {}
                         }
                         match inst.deserialize_fmu_state(&bytes) {
                             Ok(s) => {
+                                assert_eq!(
+                                    bytes, original,
+                                    "{}: a corrupted serialized state was accepted",
+                                    fmu.id
+                                );
                                 saved.push(s);
                                 ("fmi2DeSerializeFMUstate", Ok(()))
                             }

@@ -119,7 +119,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     // SAFETY: FMI 2.0 section 2.1.5: `c` is the handle fmi2Instantiate returned, not yet freed.
     let comp = unsafe { component::<M>(c) };
     with(comp, F, |comp| {
-        let (Some(snap), Ok(buf), false) = (snap, buf, bytes.is_null()) else {
+        let (Some(snap), Ok(mut buf), false) = (snap, buf, bytes.is_null()) else {
             return comp.inst.fail(
                 Status::Error,
                 &format!("{F}: arguments FMUstate and serializedState must not be NULL"),
@@ -171,7 +171,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 &format!("{F}: argument FMUstate must not be NULL"),
             );
         };
-        match comp.inst.deserialize_state(data) {
+        match comp.inst.deserialize_state(&data) {
             Ok(snap) => {
                 // SAFETY: FMI 2.0 section 2.1.8: `*FMUstate` is NULL or a state this FMU created
                 // earlier and did not free (its memory is reused).

@@ -151,7 +151,7 @@ pub unsafe fn set_debug_logging<M: Model>(
             Err(e) => return comp.inst.fail(Status::Error, &format!("{F}: {e}")),
         };
         let mut names = Vec::with_capacity(cats.len());
-        for &p in cats {
+        for &p in cats.iter() {
             // SAFETY: FMI 2.0 section 2.1.5: each category is a NUL-terminated string (the names of
             // the modelDescription's LogCategories), valid during the call.
             match unsafe { cstr(p) } {

@@ -19,40 +19,106 @@ pub(super) unsafe fn component<'a, M: Model>(c: Fmi2Component) -> Option<&'a mut
     unsafe { (c as *mut Component<M>).as_mut() }
 }
 
+/// A C array the FMU reads: borrowed when it is aligned for `T`, else copied element by element
+/// with unaligned reads (a misaligned array is valid memory for C on x86-64, but a Rust slice over
+/// it would be undefined behaviour).
+pub(super) type InArray<'a, T> = std::borrow::Cow<'a, [T]>;
+
 /// A slice from a C array, or an error message naming the argument.
 ///
 /// # Safety
 /// If `n > 0` and `p` is non-NULL, `p` must point to `n` initialized elements, readable and not
-/// written by anyone else for the lifetime `'a` (the duration of the FMI call).
-pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+/// written by anyone else for the lifetime `'a` (the duration of the FMI call); it need not be
+/// aligned.
+pub(super) unsafe fn slice<'a, T: Clone>(
+    p: *const T,
+    n: usize,
+    what: &str,
+) -> Result<InArray<'a, T>, String> {
     if n == 0 {
-        return Ok(&[]);
+        return Ok(InArray::Borrowed(&[]));
     }
     if p.is_null() {
         return Err(format!("argument {what} must not be NULL"));
     }
-    // SAFETY: non-NULL, and `n` elements long by the contract above.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    if !p.is_aligned() {
+        // SAFETY: `n` readable elements from `p` by the contract above; read without alignment.
+        let v = (0..n)
+            .map(|i| unsafe { p.add(i).read_unaligned() })
+            .collect();
+        return Ok(InArray::Owned(v));
+    }
+    // SAFETY: non-NULL, aligned, and `n` elements long by the contract above.
+    Ok(InArray::Borrowed(unsafe {
+        std::slice::from_raw_parts(p, n)
+    }))
+}
+
+/// A C array the FMU fills: the array itself when it is aligned for `T`, else a buffer that is
+/// written back with unaligned writes when it is dropped.
+pub(super) enum OutArray<'a, T: Copy> {
+    Aligned(&'a mut [T]),
+    Misaligned { p: *mut T, buf: Vec<T> },
+}
+
+impl<T: Copy> std::ops::Deref for OutArray<'_, T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        match self {
+            OutArray::Aligned(s) => s,
+            OutArray::Misaligned { buf, .. } => buf,
+        }
+    }
+}
+
+impl<T: Copy> std::ops::DerefMut for OutArray<'_, T> {
+    fn deref_mut(&mut self) -> &mut [T] {
+        match self {
+            OutArray::Aligned(s) => s,
+            OutArray::Misaligned { buf, .. } => buf,
+        }
+    }
+}
+
+impl<T: Copy> Drop for OutArray<'_, T> {
+    fn drop(&mut self) {
+        if let OutArray::Misaligned { p, buf } = self {
+            for (i, v) in buf.iter().enumerate() {
+                // SAFETY: `p` points to `buf.len()` writable elements (the contract of
+                // `slice_mut`, which made `buf` that long); written without alignment.
+                unsafe { p.add(i).write_unaligned(*v) };
+            }
+        }
+    }
 }
 
 /// A mutable slice from a C array, or an error message naming the argument.
 ///
 /// # Safety
-/// If `n > 0` and `p` is non-NULL, `p` must point to `n` writable elements that nothing else reads or
-/// writes for the lifetime `'a` (the duration of the FMI call).
-pub(super) unsafe fn slice_mut<'a, T>(
+/// If `n > 0` and `p` is non-NULL, `p` must point to `n` writable, initialized elements that nothing
+/// else reads or writes for the lifetime `'a` (the duration of the FMI call); it need not be aligned.
+pub(super) unsafe fn slice_mut<'a, T: Copy>(
     p: *mut T,
     n: usize,
     what: &str,
-) -> Result<&'a mut [T], String> {
+) -> Result<OutArray<'a, T>, String> {
     if n == 0 {
-        return Ok(&mut []);
+        return Ok(OutArray::Aligned(&mut []));
     }
     if p.is_null() {
         return Err(format!("argument {what} must not be NULL"));
     }
-    // SAFETY: non-NULL, and `n` exclusive elements long by the contract above.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    if !p.is_aligned() {
+        // SAFETY: `n` readable elements from `p` by the contract above; read without alignment.
+        let buf = (0..n)
+            .map(|i| unsafe { p.add(i).read_unaligned() })
+            .collect();
+        return Ok(OutArray::Misaligned { p, buf });
+    }
+    // SAFETY: non-NULL, aligned, and `n` exclusive elements long by the contract above.
+    Ok(OutArray::Aligned(unsafe {
+        std::slice::from_raw_parts_mut(p, n)
+    }))
 }
 
 /// A C string as UTF-8, or None if NULL or not UTF-8.

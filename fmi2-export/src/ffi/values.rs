@@ -6,7 +6,7 @@
 
 use std::ffi::{CString, c_char, c_int};
 
-use super::raw::{component, cstr, slice, slice_mut};
+use super::raw::{InArray, OutArray, component, cstr, slice, slice_mut};
 use super::{Component, Fmi2Boolean, Fmi2Component, Fmi2Status, Fmi2ValueReference, with};
 use crate::instance::Status;
 use crate::model::Model;
@@ -23,16 +23,16 @@ trait ValueArray<'a> {
     unsafe fn to_slice(self, n: usize) -> Result<Self::Slice, String>;
 }
 
-impl<'a, T: 'a> ValueArray<'a> for *mut T {
-    type Slice = &'a mut [T];
+impl<'a, T: Copy + 'a> ValueArray<'a> for *mut T {
+    type Slice = OutArray<'a, T>;
     unsafe fn to_slice(self, n: usize) -> Result<Self::Slice, String> {
         // SAFETY: the caller's contract is the one `slice_mut` requires.
         unsafe { slice_mut(self, n, "value") }
     }
 }
 
-impl<'a, T: 'a> ValueArray<'a> for *const T {
-    type Slice = &'a [T];
+impl<'a, T: Clone + 'a> ValueArray<'a> for *const T {
+    type Slice = InArray<'a, T>;
     unsafe fn to_slice(self, n: usize) -> Result<Self::Slice, String> {
         // SAFETY: the caller's contract is the one `slice` requires.
         unsafe { slice(self, n, "value") }
@@ -61,7 +61,7 @@ unsafe fn values<'a, M: Model, A: ValueArray<'a>>(
     // SAFETY: FMI 2.0 section 2.1.5: `c` is the handle fmi2Instantiate returned, not yet freed.
     let comp = unsafe { component::<M>(c) };
     with(comp, function, |comp| match (vrs, vals) {
-        (Ok(vrs), Ok(vals)) => body(comp, vrs, vals),
+        (Ok(vrs), Ok(vals)) => body(comp, &vrs, vals),
         (Err(e), _) | (_, Err(e)) => comp.inst.fail(Status::Error, &format!("{function}: {e}")),
     })
 }
@@ -78,16 +78,23 @@ macro_rules! getter {
         ) -> Fmi2Status {
             // SAFETY: the caller's contract is the one `values` requires.
             unsafe {
-                values::<M, _>(c, Function::$variant, vr, nvr, value, |comp, vrs, out| {
-                    let mut tmp: Vec<$rty> = vec![$init; vrs.len()];
-                    let s = comp.inst.$get(vrs, &mut tmp);
-                    if s <= Status::Warning {
-                        for (o, t) in out.iter_mut().zip(tmp) {
-                            *o = $conv(t);
+                values::<M, _>(
+                    c,
+                    Function::$variant,
+                    vr,
+                    nvr,
+                    value,
+                    |comp, vrs, mut out| {
+                        let mut tmp: Vec<$rty> = vec![$init; vrs.len()];
+                        let s = comp.inst.$get(vrs, &mut tmp);
+                        if s <= Status::Warning {
+                            for (o, t) in out.iter_mut().zip(tmp) {
+                                *o = $conv(t);
+                            }
                         }
-                    }
-                    s
-                })
+                        s
+                    },
+                )
             }
         }
     };
@@ -146,22 +153,29 @@ pub unsafe fn get_string<M: Model>(
 ) -> Fmi2Status {
     // SAFETY: the caller's contract is the one `values` requires.
     unsafe {
-        values::<M, _>(c, Function::GetString, vr, nvr, value, |comp, vrs, out| {
-            let mut tmp = vec![String::new(); vrs.len()];
-            let s = comp.inst.get_string(vrs, &mut tmp);
-            if s <= Status::Warning {
-                // FMI 2.0 section 2.1.7: the returned strings are owned by the FMU and valid until
-                // its next call, so they are kept in the component.
-                comp.strings = tmp
-                    .into_iter()
-                    .map(|t| CString::new(t.replace('\0', " ")).expect("NULs replaced"))
-                    .collect();
-                for (o, cs) in out.iter_mut().zip(&comp.strings) {
-                    *o = cs.as_ptr();
+        values::<M, _>(
+            c,
+            Function::GetString,
+            vr,
+            nvr,
+            value,
+            |comp, vrs, mut out| {
+                let mut tmp = vec![String::new(); vrs.len()];
+                let s = comp.inst.get_string(vrs, &mut tmp);
+                if s <= Status::Warning {
+                    // FMI 2.0 section 2.1.7: the returned strings are owned by the FMU and valid until
+                    // its next call, so they are kept in the component.
+                    comp.strings = tmp
+                        .into_iter()
+                        .map(|t| CString::new(t.replace('\0', " ")).expect("NULs replaced"))
+                        .collect();
+                    for (o, cs) in out.iter_mut().zip(&comp.strings) {
+                        *o = cs.as_ptr();
+                    }
                 }
-            }
-            s
-        })
+                s
+            },
+        )
     }
 }
 
@@ -175,22 +189,23 @@ pub unsafe fn set_string<M: Model>(
     value: *const *const c_char,
 ) -> Fmi2Status {
     const F: Function = Function::SetString;
-    let write = |comp: &mut Component<M>, vrs: &[Fmi2ValueReference], vals: &[*const c_char]| {
-        let mut strings = Vec::with_capacity(vals.len());
-        for &p in vals {
-            // SAFETY: FMI 2.0 section 2.1.7: each value of fmi2SetString is a NUL-terminated
-            // string valid during the call (the FMU copies it).
-            match unsafe { cstr(p) } {
-                Some(s) => strings.push(s.to_string()),
-                None => {
-                    return comp
-                        .inst
-                        .fail(Status::Error, &format!("{F}: a value is NULL or not UTF-8"));
+    let write =
+        |comp: &mut Component<M>, vrs: &[Fmi2ValueReference], vals: InArray<'_, *const c_char>| {
+            let mut strings = Vec::with_capacity(vals.len());
+            for &p in vals.iter() {
+                // SAFETY: FMI 2.0 section 2.1.7: each value of fmi2SetString is a NUL-terminated
+                // string valid during the call (the FMU copies it).
+                match unsafe { cstr(p) } {
+                    Some(s) => strings.push(s.to_string()),
+                    None => {
+                        return comp
+                            .inst
+                            .fail(Status::Error, &format!("{F}: a value is NULL or not UTF-8"));
+                    }
                 }
             }
-        }
-        comp.inst.set_string(vrs, &strings)
-    };
+            comp.inst.set_string(vrs, &strings)
+        };
     // SAFETY: the caller's contract is the one `values` requires.
     unsafe { values::<M, _>(c, F, vr, nvr, value, write) }
 }
