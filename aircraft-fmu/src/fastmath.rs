@@ -6,6 +6,8 @@
 //! (angle of attack in every RK4 stage, roll, course); this version is several times faster and gives
 //! the same bits on every platform, which keeps runs reproducible across C libraries.
 
+use fmi2_export::ClampOrNan;
+
 const ATANHI: [f64; 4] = [
     4.636_476_090_008_061e-1,
     std::f64::consts::FRAC_PI_4,
@@ -117,7 +119,7 @@ const QS: [f64; 4] = [
 /// fdlibm rational approximation `x + x R(x^2)`; otherwise `atan2(x, sqrt(1 - x^2))`.
 #[inline]
 pub fn asin(x: f64) -> f64 {
-    let x = x.clamp(-1.0, 1.0);
+    let x = x.clamp_or_nan(-1.0, 1.0);
     if x.abs() < 0.5 {
         if x.abs() < 7.450_580_596_923_828e-9 {
             return x;

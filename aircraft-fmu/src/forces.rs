@@ -3,6 +3,7 @@
 //! curve and the drag polar with `C_D_p`. Gravity and propulsion are added in [`crate::dynamics`].
 
 use crate::kinematics::V3;
+use fmi2_export::ClampOrNan;
 
 use crate::params::Airframe;
 
@@ -80,7 +81,7 @@ fn air_speeds(ur: f64, vr: f64, wr: f64) -> (AirData, f64) {
         (1.0, 0.0)
     };
     let inv_va = 1.0 / va.max(VA_MIN);
-    let sb = (vr * inv_va).clamp(-1.0, 1.0);
+    let sb = (vr * inv_va).clamp_or_nan(-1.0, 1.0);
     let ad = AirData {
         va,
         inv_va,
@@ -139,7 +140,7 @@ pub fn air_data_near(ur: f64, vr: f64, wr: f64, reference: Option<&AirRef>) -> (
     if let Some(r) = reference
         && let Some((ad, _)) = air_data_series(ur, vr, wr, r)
     {
-        return (ad, (vr * ad.inv_va).clamp(-1.0, 1.0));
+        return (ad, (vr * ad.inv_va).clamp_or_nan(-1.0, 1.0));
     }
     let (mut ad, sb) = air_speeds(ur, vr, wr);
     ad.alpha = crate::fastmath::atan2(wr, ur);

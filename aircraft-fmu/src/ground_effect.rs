@@ -17,6 +17,7 @@
 //! horizontal distance `d_edge` of the aircraft to the footprint boundary (positive over the
 //! platform, published by the ground vehicle): no step in lift when the wing crosses the edge.
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 /// Factors on the free-air lift (`k_lift`) and induced drag (`k_induced`), 1.
@@ -54,8 +55,8 @@ pub fn mccormick_phi(h_over_b: f64) -> f64 {
 /// exactly, from two spans up (where it is trimmed and where every other test of it flies).
 pub fn phi_used(h_over_b: f64) -> f64 {
     let phi = mccormick_phi(h_over_b);
-    let s =
-        ((2.0 - h_over_b).clamp(0.0, 1.0)).powi(2) * (3.0 - 2.0 * (2.0 - h_over_b).clamp(0.0, 1.0));
+    let s = ((2.0 - h_over_b).clamp_or_nan(0.0, 1.0)).powi(2)
+        * (3.0 - 2.0 * (2.0 - h_over_b).clamp_or_nan(0.0, 1.0));
     1.0 - (1.0 - phi) * s
 }
 
@@ -83,7 +84,7 @@ pub fn factors(h: f64, b: f64, ar: f64) -> GroundEffect {
 /// the road's over one span `b` centred on the footprint edge (`d_edge` > 0 over the platform).
 pub fn surface_height(h_platform: f64, d_edge: f64, b: f64) -> f64 {
     let w = if b > 0.0 {
-        (0.5 + d_edge / b).clamp(0.0, 1.0)
+        (0.5 + d_edge / b).clamp_or_nan(0.0, 1.0)
     } else if d_edge >= 0.0 {
         1.0
     } else {

@@ -26,6 +26,7 @@
 //! Yaw damper: `delta_r = k_yaw_damper (r - r_lp)`, `r_lp` = low-pass of `r` with `tau_yaw_washout`
 //! (positive rudder gives a negative yaw moment, `C_n_delta_r < 0`), clamped to `+-delta_r_max`.
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 /// The roll integrator runs only while `|phi_c - phi|` is below this band, rad (2 deg).
@@ -208,11 +209,11 @@ fn evaluate(
     let e_chi = wrap_pi(chi_des - chi);
     let a_lin = s.a_lat_trim + g * (p.kp_chi * e_chi + p.ki_chi * s.i_chi);
     let a_max = g * s.tan_phi_max;
-    let a_lat = a_lin.clamp(-a_max, a_max);
+    let a_lat = a_lin.clamp_or_nan(-a_max, a_max);
     let sat = a_lat != a_lin;
     let phi_c_unl = crate::fastmath::atan(a_lat / g);
     let rate = p.roll_rate_max * dt;
-    let phi_c_rl = phi_c_unl.clamp(s.phi_c_prev - rate, s.phi_c_prev + rate);
+    let phi_c_rl = phi_c_unl.clamp_or_nan(s.phi_c_prev - rate, s.phi_c_prev + rate);
     // Bank-angle protection: beyond the roll limit the roll loop is stiffened by k_bank_prot.
     let excess = phi.abs() - p.phi_max;
     let phi_c = if excess > 0.0 {
@@ -221,8 +222,8 @@ fn evaluate(
         phi_c_rl
     };
     let da_unc = s.da_trim + p.kp_phi * (phi_c - phi) + p.ki_phi * s.i_phi - p.kd_phi * roll_rate;
-    let da = da_unc.clamp(-p.da_max, p.da_max);
-    let dr = (p.k_yd * (yaw_rate - s.r_lp)).clamp(-p.dr_max, p.dr_max);
+    let da = da_unc.clamp_or_nan(-p.da_max, p.da_max);
+    let dr = (p.k_yd * (yaw_rate - s.r_lp)).clamp_or_nan(-p.dr_max, p.dr_max);
     LateralOut {
         e_chi,
         a_lin,
@@ -256,7 +257,7 @@ fn update(
     if !winds_up && p.ki_chi > 0.0 {
         // |g ki_chi I_chi| <= a_max: the integrator alone never asks for more than the roll limit.
         let lim = o.a_max / (g * p.ki_chi);
-        s.i_chi = (s.i_chi + dt * o.e_chi).clamp(-lim, lim);
+        s.i_chi = (s.i_chi + dt * o.e_chi).clamp_or_nan(-lim, lim);
     }
     if p.ki_phi > 0.0 {
         let e_phi = o.phi_c - phi;

@@ -18,6 +18,7 @@
 //! thrust command in newtons into a throttle.
 
 use crate::params::Airframe;
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -182,7 +183,7 @@ impl Propulsion {
             let cc = self.ct * va * va - thrust;
             (-bb + (bb * bb - 4.0 * self.at * cc).max(0.0).sqrt()) * self.inv_2at
         };
-        self.throttle_for_omega(omega, va).clamp(0.0, 1.0)
+        self.throttle_for_omega(omega, va).clamp_or_nan(0.0, 1.0)
     }
 }
 

@@ -60,6 +60,7 @@
 //!    down).
 
 use crate::trim::TrimPoint;
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 /// Gains and limits (PX4 names in the FMU table; the defaults, the FMU's start values, in `Default`).
@@ -298,27 +299,27 @@ fn evaluate(
     let ste_min = -g * p.sink_min;
 
     // Under-speed ratio: 0 at FW_AIRSPD_MIN, 1 at 15 % of the trim speed below it.
-    let r = ((p.airspd_min - m.v_a) * p.inv_us_bound).clamp(0.0, 1.0);
+    let r = ((p.airspd_min - m.v_a) * p.inv_us_bound).clamp_or_nan(0.0, 1.0);
 
     // 1. Speed setpoint inside the airspeed envelope.
     let dv_w = m.v_k - m.v_a;
     let (v_lo, v_hi) = (p.airspd_min + dv_w, p.airspd_max + dv_w);
-    let v_env = v_k_des.clamp(v_lo, v_hi);
+    let v_env = v_k_des.clamp_or_nan(v_lo, v_hi);
     let env_active = v_env != v_k_des;
     let v_sp = r * v_lo + (1.0 - r) * v_env;
 
     // 2. Speed-rate setpoint.
     let v_dot_unc = (v_sp - m.v_k) * p.inv_tas_tc;
-    let v_dot_sp = v_dot_unc.clamp(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
+    let v_dot_sp = v_dot_unc.clamp_or_nan(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
     let vdot_active = v_dot_sp != v_dot_unc;
 
     // 3. Height-rate setpoint.
     let inv_alt_tc = p.inv_alt_tc;
     let h_ref_dot_unc = h_dot_des + (h_des - s.h_ref) * inv_alt_tc;
-    let h_ref_dot = h_ref_dot_unc.clamp(-p.sink_r_sp, p.clmb_r_sp);
+    let h_ref_dot = h_ref_dot_unc.clamp_or_nan(-p.sink_r_sp, p.clmb_r_sp);
     let h_dot_unc =
         (s.h_ref - m.h) * inv_alt_tc + p.hrate_ff * h_ref_dot + (1.0 - p.hrate_ff) * h_dot_des;
-    let h_dot_sp = h_dot_unc.clamp(-p.sink_max, p.clmb_max);
+    let h_dot_sp = h_dot_unc.clamp_or_nan(-p.sink_max, p.clmb_max);
     let (ref_free, sp_free) = (h_ref_dot == h_ref_dot_unc, h_dot_sp == h_dot_unc);
     let h_active = !(ref_free && sp_free);
     let dhsp_dh = if h_active {
@@ -336,7 +337,7 @@ fn evaluate(
     let spe_dot_sp = g * h_dot_sp;
     let ske_dot_sp = m.v_k * v_dot_sp;
     let ste_unc = spe_dot_sp + ske_dot_sp;
-    let ste_dot_sp = ste_unc.clamp(ste_min, ste_max);
+    let ste_dot_sp = ste_unc.clamp_or_nan(ste_min, ste_max);
     let ste_active = ste_dot_sp != ste_unc;
     let ste_dot_est = s.ste_dot_f;
     let spe_dot_est = g * m.h_dot;
@@ -348,12 +349,12 @@ fn evaluate(
     let k_e = m.mass * inv_vk; // N per (m^2/s^3)
     let inv_k_e = vk * m.inv_mass;
     let (t_unc, t_blend, t_cmd, dt_cmd_dv, dt_cmd_dh, dt_cmd_dhdot) = match thrust_hold {
-        Some(th) => (th, th, th.clamp(m.t_min, m.t_max), 0.0, 0.0, 0.0),
+        Some(th) => (th, th, th.clamp_or_nan(m.t_min, m.t_max), 0.0, 0.0, 0.0),
         None => {
             let t_unc =
                 t_ff + k_e * (ste_dot_sp + p.thr_damp * (ste_dot_sp - ste_dot_est)) + s.i_thr;
             let t_blend = r * m.t_max + (1.0 - r) * t_unc;
-            let t_cmd = t_blend.clamp(m.t_min, m.t_max);
+            let t_cmd = t_blend.clamp_or_nan(m.t_min, m.t_max);
             let sat = t_cmd != t_blend;
             // 6. Effort slope: d t_cmd / d V_k_des through V_sp (1 - r), V_dot_sp (1/TAS_TC),
             //    SKE (V_k), the thrust law (m/V_k (1 + THR_DAMP)) and the blend (1 - r).
@@ -387,17 +388,16 @@ fn evaluate(
         (p.spdweight, p.ptch_damp)
     };
     let spdw = 2.0 * r + (1.0 - r) * spdweight;
-    let w_ske = spdw.clamp(0.0, 1.0);
-    let w_spe = (2.0 - spdw).clamp(0.0, 1.0);
+    let w_ske = spdw.clamp_or_nan(0.0, 1.0);
+    let w_spe = (2.0 - spdw).clamp_or_nan(0.0, 1.0);
     let seb_dot_sp = w_spe * spe_dot_sp - w_ske * ske_dot_sp;
     let seb_dot_est = w_spe * spe_dot_est - w_ske * ske_dot_est;
     // Total rate the thrust can deliver (model-based), for the flight-path feed-forward.
     let ste_of = |t: f64| (t - t_ff - s.i_thr) * inv_k_e;
     let ste_ach = match thrust_hold {
         Some(_) => ste_of(t_cmd),
-        None => {
-            (r * ste_of(m.t_max) + (1.0 - r) * ste_dot_sp).clamp(ste_of(m.t_min), ste_of(m.t_max))
-        }
+        None => (r * ste_of(m.t_max) + (1.0 - r) * ste_dot_sp)
+            .clamp_or_nan(ste_of(m.t_min), ste_of(m.t_max)),
     };
     let wsum = (w_spe + w_ske).max(1e-6);
     let gamma_ff = p.seb_r_ff * (seb_dot_sp + w_ske * ste_ach) * inv_gvk / wsum;
@@ -415,14 +415,14 @@ fn evaluate(
         + ptch_damp * (seb_dot_sp - seb_dot_est) * inv_gvk
         + acc_term
         + s.i_pitch;
-    let theta_lim = theta_sp_unc.clamp(p.p_lim_min, p.p_lim_max);
+    let theta_lim = theta_sp_unc.clamp_or_nan(p.p_lim_min, p.p_lim_max);
     let vert_acc = if hc.flare { p.fl_vert_acc } else { p.vert_acc };
     let rate = dt * vert_acc * inv_vk;
-    let theta_sp = theta_lim.clamp(s.theta_sp_prev - rate, s.theta_sp_prev + rate);
+    let theta_sp = theta_lim.clamp_or_nan(s.theta_sp_prev - rate, s.theta_sp_prev + rate);
 
     // 8. Elevator.
     let delta_e = (m.trim_turn.de + p.kp_theta * (theta_sp - m.theta) - p.kd_theta * m.q)
-        .clamp(-p.de_max, p.de_max);
+        .clamp_or_nan(-p.de_max, p.de_max);
 
     TecsOut {
         h_ref_dot,
@@ -552,7 +552,7 @@ fn update(
         let pushes_up = o.t_blend >= m.t_max && rate > 0.0;
         let pushes_down = o.t_blend <= m.t_min && rate < 0.0;
         if !(pushes_up || pushes_down) {
-            s.i_thr = (s.i_thr + dt * rate).clamp(-p.i_thr_max, p.i_thr_max);
+            s.i_thr = (s.i_thr + dt * rate).clamp_or_nan(-p.i_thr_max, p.i_thr_max);
         }
     }
     // Pitch integrator with anti-windup at the pitch limits.
@@ -561,7 +561,7 @@ fn update(
     let pushes_down = o.theta_sp_unc <= p.p_lim_min && rate < 0.0;
     if !(pushes_up || pushes_down) {
         let span = p.p_lim_max - p.p_lim_min;
-        s.i_pitch = (s.i_pitch + dt * rate).clamp(-span, span);
+        s.i_pitch = (s.i_pitch + dt * rate).clamp_or_nan(-span, span);
     }
     s.theta_sp_prev = o.theta_sp;
     s.ste_dot_f += k_ste * (ste_dot_raw - s.ste_dot_f);
@@ -622,13 +622,13 @@ fn effort_line(
     // and its slope in h_des.
     let thrust_at = |v_env: f64| {
         let v_sp = r * v_lo + (1.0 - r) * v_env;
-        let v_dot =
-            ((v_sp - m.v_k) * p.inv_tas_tc).clamp(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
+        let v_dot = ((v_sp - m.v_k) * p.inv_tas_tc)
+            .clamp_or_nan(0.5 * ste_min * inv_vk, 0.5 * ste_max * inv_vk);
         let ste_u = o.spe_dot_sp + m.v_k * v_dot;
-        let ste = ste_u.clamp(ste_min, ste_max);
+        let ste = ste_u.clamp_or_nan(ste_min, ste_max);
         let t_u = o.t_ff + k_e * (ste + p.thr_damp * (ste - o.ste_dot_est)) + s.i_thr;
         let t_b = r * m.t_max + (1.0 - r) * t_u;
-        let t_c = t_b.clamp(m.t_min, m.t_max);
+        let t_c = t_b.clamp_or_nan(m.t_min, m.t_max);
         let fixed = ste != ste_u || t_c != t_b;
         if fixed {
             (t_c, 0.0, 0.0)

@@ -21,6 +21,7 @@ use crate::kinematics::{
 };
 use crate::params::Airframe;
 use crate::propulsion::Propulsion;
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 /// One level trim point.
@@ -125,7 +126,7 @@ impl TrimTable {
         if n == 0 {
             return TrimPoint::default();
         }
-        let s = ((va - self.v0) * self.inv_dv).clamp(0.0, (n - 1) as f64);
+        let s = ((va - self.v0) * self.inv_dv).clamp_or_nan(0.0, (n - 1) as f64);
         let i = (s as usize).min(n.saturating_sub(2));
         let f = s - i as f64;
         let (a, b) = (self.pts[i], self.pts[(i + 1).min(n - 1)]);

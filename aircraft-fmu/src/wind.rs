@@ -39,6 +39,7 @@
 //! Table 4.1 rows do (the reproduction's common setup: the 50 m row).
 
 use crate::kinematics::V3;
+use fmi2_export::ClampOrNan;
 use fmi2_export::rng::Rng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
@@ -82,7 +83,7 @@ pub fn low_altitude_scales(h: f64, intensity: i32) -> DrydenScales {
 
 /// MIL-F-8785C low-altitude scales at height `h` (m) for the wind speed `w20` at 20 ft (m/s).
 pub fn low_altitude_scales_w20(h: f64, w20: f64) -> DrydenScales {
-    let h_ft = (h / FT).clamp(10.0, 1000.0);
+    let h_ft = (h / FT).clamp_or_nan(10.0, 1000.0);
     let base = 0.177 + 0.000823 * h_ft;
     // base^1.2 = base base^0.2 and base^0.4 = (base^0.2)^2 from one power.
     let p02 = (0.2 * base.ln()).exp();
@@ -138,7 +139,7 @@ impl MeanWind {
         if !self.shear {
             return self.w20;
         }
-        let h = h.clamp(Z0_CAT_C, 1000.0 * FT);
+        let h = h.clamp_or_nan(Z0_CAT_C, 1000.0 * FT);
         self.w20 * (h / Z0_CAT_C).ln() / (20.0 * FT / Z0_CAT_C).ln()
     }
 

@@ -1,6 +1,7 @@
 //! One-way delay of a packet: a piecewise-constant schedule over the send time plus seeded jitter
 //! (`docs/channel-model.md`: delivery time = send time + T + jitter, never earlier than the send time).
 
+use fmi2_export::ClampOrNan;
 use fmi2_export::rng::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -78,7 +79,10 @@ impl Jitter {
         match self.model {
             JitterModel::Uniform => self.amplitude * (2.0 * rng.uniform() - 1.0),
             JitterModel::Gaussian => {
-                self.amplitude * rng.normal().clamp(-GAUSS_TRUNCATION, GAUSS_TRUNCATION)
+                self.amplitude
+                    * rng
+                        .normal()
+                        .clamp_or_nan(-GAUSS_TRUNCATION, GAUSS_TRUNCATION)
             }
         }
     }

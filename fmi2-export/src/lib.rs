@@ -43,3 +43,23 @@ pub use state_machine::{Function, LEGAL_STATES, State, States};
 /// before anything changes. At the 1 ms internal step of the aircraft and the ground vehicle it is a
 /// communication step of 1000 s, a few seconds of computing.
 pub const MAX_STEP_WORK: f64 = 1e6;
+
+/// `f64::clamp` without its panic, for the control laws of the models: the same value whenever
+/// `lo <= hi`, and NaN when a bound is NaN or the bounds are inverted (`f64::clamp` panics there).
+/// Bounds computed from the state (a thrust limit at an airspeed that an absurd but finite input
+/// made infinite) can be NaN; the NaN then reaches an output, and the layer answers `fmi2Error`
+/// ("output ... became non-finite") instead of a panic turned into `fmi2Fatal`.
+pub trait ClampOrNan {
+    fn clamp_or_nan(self, lo: f64, hi: f64) -> f64;
+}
+
+impl ClampOrNan for f64 {
+    #[inline]
+    fn clamp_or_nan(self, lo: f64, hi: f64) -> f64 {
+        if lo <= hi {
+            self.clamp(lo, hi)
+        } else {
+            f64::NAN
+        }
+    }
+}

@@ -229,3 +229,65 @@ pub fn assert_feedthrough_declared<M: Model>(points: Vec<(&str, Instance<M>)>) {
         "declared but never seen to act: {fictitious:?}"
     );
 }
+
+/// Fuzzing the FMU state and the value access of a model in process (the fuzz targets of `fuzz/`
+/// call it with libFuzzer's bytes). The first byte selects what the rest is:
+/// - 0: serialized-state bytes as an importer could pass them (`fmi2DeSerializeFMUstate`);
+/// - 1: a snapshot payload, sealed with a valid header and checksum ([`Instance::seal_payload`]), so
+///   that the decoding and the validation behind the checksum are reached;
+/// - otherwise: a sequence of 11-byte records (value reference, type, 8 value bytes) set on an
+///   initialized instance, with a step after each fourth one and every variable read at the end.
+///
+/// A state that is accepted is restored and stepped. Any panic is a finding (the C entry points
+/// would turn it into `fmi2Fatal`).
+pub fn fuzz_instance<M: Model>(data: &[u8]) {
+    let mut inst = Instance::<M>::new("fuzz");
+    let (t0, h) = (M::INFO.start_time, M::INFO.step_size);
+    let _ = inst.setup_experiment(t0, None);
+    let _ = inst.enter_initialization_mode();
+    if inst.exit_initialization_mode() != Status::Ok {
+        return;
+    }
+    let _ = inst.do_step(t0, h);
+    let Some((&mode, rest)) = data.split_first() else {
+        return;
+    };
+    let step_on = |inst: &mut Instance<M>, n: usize| {
+        for _ in 0..n {
+            let t = inst.get("time");
+            let _ = inst.do_step(t, h);
+        }
+    };
+    match mode {
+        0 | 1 => {
+            let bytes = if mode == 0 {
+                rest.to_vec()
+            } else {
+                inst.seal_payload(rest)
+            };
+            if let Ok(s) = inst.deserialize_state(&bytes)
+                && inst.restore_state(&s) == Status::Ok
+            {
+                step_on(&mut inst, 3);
+            }
+        }
+        _ => {
+            let n_vars = inst.meta().table.vars.len() as u32 + 1;
+            for (k, rec) in rest.chunks_exact(11).enumerate() {
+                let vr = u32::from(u16::from_le_bytes([rec[0], rec[1]])) % n_vars;
+                let x = f64::from_le_bytes(rec[3..11].try_into().expect("8 bytes"));
+                let _ = match rec[2] % 3 {
+                    0 => inst.set_real(&[vr], &[x]),
+                    1 => inst.set_integer(&[vr], &[x as i32]),
+                    _ => inst.set_boolean(&[vr], &[x.to_bits() & 1 == 1]),
+                };
+                if k % 4 == 3 {
+                    step_on(&mut inst, 1);
+                }
+            }
+            let vrs: Vec<u32> = (0..n_vars).collect();
+            let mut out = vec![0.0; vrs.len()];
+            let _ = inst.get_real(&vrs, &mut out);
+        }
+    }
+}

@@ -13,6 +13,7 @@
 //! down when it is ahead (C_XG = -PID(x̂_rel,g)); the same in y. We implement this as one PID acting
 //! on `s * x̂_rel` with `s = +1` (aircraft) or `s = -1` (ground).
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 /// Gains and limits of one axis' PID controller (C_X or C_Y).
@@ -126,7 +127,7 @@ impl Pid {
         if !blocked {
             self.integ = integ_new;
         }
-        let u = (u_pd + g.ki * self.integ).clamp(-g.u_max, g.u_max);
+        let u = (u_pd + g.ki * self.integ).clamp_or_nan(-g.u_max, g.u_max);
         PidOut { u, d }
     }
 }
@@ -191,13 +192,13 @@ pub fn transform(ff_x: f64, c_x: f64, c_y: f64, env: &Envelope) -> Command {
     } else {
         0
     };
-    let ux = ux_raw.clamp(env.v_min, env.v_max);
+    let ux = ux_raw.clamp_or_nan(env.v_min, env.v_max);
     let uy_cone = ux * env.chi_max.tan();
     let uy_speed = (env.v_max * env.v_max - ux * ux).max(0.0).sqrt();
     let uy_max = uy_cone.min(uy_speed);
-    let uy = c_y.clamp(-uy_max, uy_max);
+    let uy = c_y.clamp_or_nan(-uy_max, uy_max);
     let chi = uy.atan2(ux);
-    let v = ux.hypot(uy).clamp(env.v_min, env.v_max);
+    let v = ux.hypot(uy).clamp_or_nan(env.v_min, env.v_max);
     Command { v, chi, x_clip }
 }
 

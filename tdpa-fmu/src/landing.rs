@@ -32,6 +32,7 @@
 //! vertical alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
 
 use crate::Tdpa;
+use fmi2_export::ClampOrNan;
 use fmi2_export::VarTable;
 use serde::{Deserialize, Serialize};
 
@@ -236,7 +237,7 @@ fn track(h: f64, h_dot: f64, target: f64, rate: f64, a_max: f64, dt: f64) -> (f6
     let v_stop = adt * ((0.25 + 2.0 * dist.abs() / (adt * dt)).sqrt() - 0.5);
     let v_des = dist.signum() * rate.min(v_stop);
     let dv = a_max * dt;
-    let v = h_dot + (v_des - h_dot).clamp(-dv, dv);
+    let v = h_dot + (v_des - h_dot).clamp_or_nan(-dv, dv);
     let next = h + v * dt;
     if (target - next) * dist <= 0.0 {
         (target, 0.0)

@@ -16,6 +16,7 @@
 
 use crate::lateral;
 use crate::params::Params;
+use fmi2_export::ClampOrNan;
 
 /// Speeds below this are treated as this speed when inverting the kinematics (no division by zero;
 /// at such speeds the requested curvature is clipped by delta_max anyway), m/s.
@@ -33,10 +34,10 @@ pub fn a_y_slope(p: &Params, v: f64) -> f64 {
 
 /// Steering command for a lateral-acceleration request at speed v, after the a_y and delta limits, rad.
 pub fn steering_command(p: &Params, v: f64, a_y_req: f64) -> f64 {
-    let a = a_y_req.clamp(-p.a_y_max, p.a_y_max);
+    let a = a_y_req.clamp_or_nan(-p.a_y_max, p.a_y_max);
     let vv = v.max(V_STEER_MIN);
     let kappa = a / (vv * vv);
-    lateral::steering_for_curvature(p, kappa).clamp(-p.delta_max, p.delta_max)
+    lateral::steering_for_curvature(p, kappa).clamp_or_nan(-p.delta_max, p.delta_max)
 }
 
 #[cfg(test)]

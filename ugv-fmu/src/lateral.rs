@@ -11,6 +11,7 @@
 //! chi = psi + beta are measured from the runway axis towards +y, so a positive steering angle turns
 //! the car towards +y.
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 use crate::params::Params;
@@ -76,8 +77,8 @@ impl LatState {
         self.psi = wrap_pi(self.psi + dt * v * curvature(p, self.delta));
         // Ideal servo with a rate limit (CommonRoad: |v_delta| <= v_delta_max), then the angle limit.
         let max_change = p.delta_dot_max * dt;
-        let d = (delta_cmd - self.delta).clamp(-max_change, max_change);
-        self.delta = (self.delta + d).clamp(-p.delta_max, p.delta_max);
+        let d = (delta_cmd - self.delta).clamp_or_nan(-max_change, max_change);
+        self.delta = (self.delta + d).clamp_or_nan(-p.delta_max, p.delta_max);
     }
 }
 

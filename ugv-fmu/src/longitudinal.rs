@@ -11,6 +11,7 @@
 //! The car does not reverse: the speed is bounded below by 0, and at standstill the brakes and the
 //! rolling resistance hold it (they are reaction forces there, not driving ones).
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 use crate::params::{G, Params};
@@ -49,7 +50,7 @@ pub fn f_brake_max(p: &Params) -> f64 {
 
 /// The actuator limits: a force request clipped to [-m_g a_brake, F_max(v)], N.
 pub fn saturate(p: &Params, v: f64, f: f64) -> f64 {
-    f.clamp(-f_brake_max(p), f_drive_max(p, v))
+    f.clamp_or_nan(-f_brake_max(p), f_drive_max(p, v))
 }
 
 /// Longitudinal acceleration for the applied force `f_x` at speed `v`, m/s^2. At standstill the car

@@ -31,6 +31,7 @@
 //! 5.5 %. Back-calculation with T_t = tau_vi settles both in 7-8 s without overshoot (design study in
 //! the README; the FMU test `saturating_steps_settle_without_windup` checks it).
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 use crate::longitudinal;
@@ -93,7 +94,7 @@ impl SpeedController {
     /// `docs/ground-vehicle-model.md`, section 6, option (i)), N.
     pub fn request(&self, p: &Params, v: f64, v_des: f64) -> f64 {
         let g = Gains::from_params(p);
-        let v_des = v_des.clamp(-V_CMD_ABS_MAX, V_CMD_ABS_MAX);
+        let v_des = v_des.clamp_or_nan(-V_CMD_ABS_MAX, V_CMD_ABS_MAX);
         feed_forward(p, v) + p.m_g * (g.k_pv * (g.b_v * v_des - v) + g.k_iv * self.z)
     }
 
@@ -107,11 +108,11 @@ impl SpeedController {
     /// Advance the integrator by dt: `f_req` is this sub-step's request and `f_sat` its saturated value.
     pub fn step(&mut self, p: &Params, v: f64, v_des: f64, f_req: f64, f_sat: f64, dt: f64) {
         let g = Gains::from_params(p);
-        let e = v_des.clamp(-V_CMD_ABS_MAX, V_CMD_ABS_MAX) - v;
+        let e = v_des.clamp_or_nan(-V_CMD_ABS_MAX, V_CMD_ABS_MAX) - v;
         // Back-calculation: while the actuator saturates, bleed the integrator towards the value that
         // would make the request equal the deliverable force, with time constant T_t.
         let z_dot = e + (f_sat - f_req) / (p.m_g * g.k_iv * p.t_t_v);
-        self.z = (self.z + dt * z_dot).clamp(-Z_ABS_MAX, Z_ABS_MAX);
+        self.z = (self.z + dt * z_dot).clamp_or_nan(-Z_ABS_MAX, Z_ABS_MAX);
     }
 }
 

@@ -27,6 +27,7 @@
 //! platform but may still climb away (go-around). An aircraft that starts inside the platform volume
 //! (h_rel <= 0 over the footprint at initialization) is judged as a touchdown at the start time.
 
+use fmi2_export::ClampOrNan;
 use serde::{Deserialize, Serialize};
 
 /// Outcome of the landing, latched once decided. The integer codes are the FMU output `td_outcome`.
@@ -227,7 +228,7 @@ impl Judge {
         self.prev = r;
         if prev.h_rel > 0.0 && r.h_rel <= 0.0 {
             // Crossed the surface plane downwards in this sub-step: find where (linear in between).
-            let s = (prev.h_rel / (prev.h_rel - r.h_rel)).clamp(0.0, 1.0);
+            let s = (prev.h_rel / (prev.h_rel - r.h_rel)).clamp_or_nan(0.0, 1.0);
             let cross = Relative::lerp(&prev, &r, s);
             if limits.over_footprint(&cross) {
                 self.latch(limits.verdict(&cross), t - dt + s * dt, cross);

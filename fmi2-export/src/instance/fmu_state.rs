@@ -30,7 +30,7 @@ pub const STATE_FORMAT_VERSION: u32 = 2;
 /// draft-eastlake-fnv): the checksum at the end of a serialized state. It finds any change of one
 /// byte and almost every other corruption; it is no defence against a state forged on purpose,
 /// which the validation of every value after decoding is.
-fn fnv1a64(bytes: &[u8]) -> u64 {
+pub(crate) fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
         h ^= u64::from(b);
@@ -94,6 +94,28 @@ impl<M: Model> Instance<M> {
         let sum = fnv1a64(&out);
         out.extend_from_slice(&sum.to_le_bytes());
         Ok(out)
+    }
+
+    /// The serialized form of an arbitrary snapshot payload: this instance's header (magic, format
+    /// version, GUID), `payload`, and the checksum. For fuzzing the decoding and the validation
+    /// behind the checksum ([`crate::testing::seal_state`]).
+    pub fn seal_payload(&self, payload: &[u8]) -> Vec<u8> {
+        let guid = self.meta.guid.as_bytes();
+        let mut out = Vec::with_capacity(payload.len() + guid.len() + 24);
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        out.extend_from_slice(guid);
+        out.extend_from_slice(payload);
+        let sum = fnv1a64(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
+        out
+    }
+
+    /// The payload of a serialized state of this instance (between the header and the checksum).
+    pub fn payload_of<'b>(&self, bytes: &'b [u8]) -> Option<&'b [u8]> {
+        let head = STATE_MAGIC.len() + 8 + self.meta.guid.len();
+        (bytes.len() >= head + 8).then(|| &bytes[head..bytes.len() - 8])
     }
 
     /// `fmi2DeSerializeFMUstate`: refuses foreign, corrupt or differently versioned bytes with a
