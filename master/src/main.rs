@@ -16,6 +16,13 @@ use clap::{ArgAction, Args, Parser, Subcommand};
 use landing_master::summary::fmt_g;
 use landing_master::{Algorithm, Error, ErrorKind, Options, Simulation, System};
 
+/// A line on stderr; a closed stderr is ignored (`eprintln!` panics on it, with a backtrace).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
 /// Exit status of a run stopped by `--timeout`.
 const EXIT_TIMEOUT: u8 = 3;
 /// Exit status of a run ended by SIGINT, SIGTERM or SIGHUP (128 + SIGINT, the shells' convention).
@@ -472,7 +479,7 @@ impl Progress {
     /// End the line in place (a terminal) before anything else is printed.
     fn finish(&mut self) {
         if self.shown && self.tty {
-            eprintln!();
+            say!();
         }
         self.shown = false;
     }
@@ -516,7 +523,7 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
     let system = System::load(&cli.system)?;
     if warn {
         for w in &system.warnings {
-            eprintln!("landing-master: warning: {w}");
+            say!("landing-master: warning: {w}");
         }
     }
     let mut sim = Simulation::new(&system, cli.options.clone())?;
@@ -524,7 +531,7 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
     // With info and debug the engine prints its warnings with the plan.
     if warn && !cli.options.verbose {
         for w in &sim.warnings {
-            eprintln!("landing-master: warning: {w}");
+            say!("landing-master: warning: {w}");
         }
     }
     let stepped = step_all(&mut sim, cli, start, &signals);
@@ -544,7 +551,8 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
         }
     };
     let summary = sim.finish()?;
-    print!("{summary}");
+    // A closed stdout (`| head -1`) is not an error: what was asked for is printed as far as it goes.
+    let _ = write!(std::io::stdout(), "{summary}");
     let _ = std::io::stdout().flush();
     if let Some(p) = &cli.summary_json {
         write_json(p, &summary.to_json())?;
@@ -558,7 +566,7 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
         None => String::new(),
     };
     if ending == Ending::Signal {
-        eprintln!(
+        say!(
             "landing-master: interrupted by a signal at t = {} s (step {} of {}); the run stopped \
              there{kept}",
             fmt_g(sim.time()),
@@ -568,7 +576,7 @@ fn run(cli: &RunCli) -> Result<ExitCode, Error> {
         return Ok(ExitCode::from(EXIT_SIGNAL));
     }
     if ending == Ending::Timeout {
-        eprintln!(
+        say!(
             "landing-master: error: the wall-clock limit --timeout {} s was reached at t = {} s \
              (step {} of {}); the run stopped there{kept}",
             fmt_g(cli.timeout.unwrap_or_default().as_secs_f64()),
@@ -589,7 +597,7 @@ fn inspect(path: &PathBuf) -> Result<(), Error> {
     // A closed pipe (`| head`) is not an error.
     let _ = std::io::stdout().write_all(out.as_bytes());
     for w in &sys.warnings {
-        eprintln!("landing-master: warning: {w}");
+        say!("landing-master: warning: {w}");
     }
     Ok(())
 }
@@ -708,7 +716,7 @@ fn main() -> ExitCode {
     let parsed = match parse_args(std::env::args().skip(1).collect()) {
         Ok(p) => p,
         Err(e) => {
-            eprintln!("landing-master: error: {e}");
+            say!("landing-master: error: {e}");
             return ExitCode::from(2);
         }
     };
@@ -718,7 +726,7 @@ fn main() -> ExitCode {
             return match inspect(&p) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
-                    eprintln!("landing-master: error: {e}");
+                    say!("landing-master: error: {e}");
                     ExitCode::from(if e.kind == ErrorKind::Usage { 2 } else { 1 })
                 }
             };
@@ -731,7 +739,7 @@ fn main() -> ExitCode {
     match run(&cli) {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("landing-master: error: {e}");
+            say!("landing-master: error: {e}");
             if let Some(p) = &cli.summary_json {
                 let v = serde_json::json!({
                     "system": cli.system.display().to_string(),
@@ -739,7 +747,7 @@ fn main() -> ExitCode {
                     "error_kind": format!("{:?}", e.kind),
                 });
                 if let Err(w) = write_json(p, &v) {
-                    eprintln!("landing-master: error: {w}");
+                    say!("landing-master: error: {w}");
                 }
             }
             ExitCode::from(if e.kind == ErrorKind::Usage { 2 } else { 1 })

@@ -908,3 +908,43 @@ fn a_signal_ends_the_run_cleanly_and_removes_the_extracted_fmus() {
         assert!(rows.lines().count() > 2 && rows.ends_with('\n'));
     }
 }
+
+/// A closed stdout or stderr (`landing-master ... | head -1`, `2>&-`) is not a crash: the run
+/// completes with exit 0 and no panic (print! and eprintln! panicked with a backtrace).
+#[test]
+fn a_closed_stdout_or_stderr_is_not_a_crash() {
+    let fmu = channel_fmu();
+    for closed in ["stdout", "stderr"] {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_landing-master"));
+        // A warning on stderr (the last step is shorter) and the summary on stdout.
+        cmd.arg(&fmu)
+            .args(["--stop-time", "1", "--step-size", "0.3"]);
+        let (out, err) = if closed == "stdout" {
+            (std::process::Stdio::piped(), std::process::Stdio::piped())
+        } else {
+            (std::process::Stdio::null(), std::process::Stdio::piped())
+        };
+        let mut child = cmd.stdout(out).stderr(err).spawn().unwrap();
+        // Close the reading end at once: every write of the child meets a broken pipe.
+        let err_pipe = if closed == "stdout" {
+            drop(child.stdout.take());
+            child.stderr.take()
+        } else {
+            drop(child.stderr.take());
+            None
+        };
+        let status = child.wait().unwrap();
+        let err_text = err_pipe
+            .map(|mut p| {
+                let mut s = String::new();
+                std::io::Read::read_to_string(&mut p, &mut s).unwrap();
+                s
+            })
+            .unwrap_or_default();
+        assert_eq!(status.code(), Some(0), "closed {closed}: {err_text}");
+        assert!(
+            !err_text.contains("panicked"),
+            "closed {closed}: {err_text}"
+        );
+    }
+}
