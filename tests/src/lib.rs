@@ -34,9 +34,13 @@ pub fn fmu_list() -> Vec<(String, String)> {
         .collect()
 }
 
-/// Path of a packaged FMU; panics with the command to run when it is missing.
+/// Path of a packaged FMU: `fmus/<id>.fmu`, or `$CONFORMANCE_FMUS/<id>.fmu` (scripts/asan points it
+/// at the AddressSanitizer builds); panics with the command to run when it is missing.
 pub fn fmu_path(id: &str) -> PathBuf {
-    let p = root().join("fmus").join(format!("{id}.fmu"));
+    let dir = std::env::var_os("CONFORMANCE_FMUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("fmus"));
+    let p = dir.join(format!("{id}.fmu"));
     assert!(
         p.exists(),
         "{} is missing: run scripts/package first (scripts/test does)",
