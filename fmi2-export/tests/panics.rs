@@ -49,6 +49,36 @@ impl Model for Boom {
 
 fmi2_export::export_fmu!(Boom);
 
+/// A model whose variable table panics when it is built (in `fmi2Instantiate`).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+struct BadTable;
+
+impl Model for BadTable {
+    const INFO: ModelInfo = ModelInfo {
+        name: "BadTable",
+        description: "Panics while its variable table is built",
+        start_time: 0.0,
+        stop_time: 1.0,
+        step_size: 0.1,
+    };
+    fn variables(_t: &mut VarTable<Self>) {
+        panic!("no table today");
+    }
+    fn initialize(&mut self, _t0: f64) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn max_step(&self) -> f64 {
+        f64::INFINITY
+    }
+    fn step(&mut self, _t: f64, _dt: f64) -> Result<StepOutcome, ModelError> {
+        Ok(StepOutcome::Continue)
+    }
+}
+
+fn bad_meta() -> std::sync::Arc<fmi2_export::Meta<BadTable>> {
+    std::sync::Arc::new(fmi2_export::Meta::new())
+}
+
 static LOGGED: Mutex<Vec<String>> = Mutex::new(Vec::new());
 
 /// The logger: called by the layer with a pre-formatted message and no variadic arguments.
@@ -108,6 +138,21 @@ fn child() {
         println!("STATUS {status}");
         fmi2FreeInstance(c);
     }
+    // A panic inside fmi2Instantiate: NULL, and the panic in the importer's log.
+    // SAFETY: the fmi2Instantiate arguments as above.
+    let bad = unsafe {
+        fmi2_export::ffi::instantiate::<BadTable>(
+            bad_meta,
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
+    println!("BAD {}", bad.is_null());
     for m in LOGGED.lock().unwrap().iter() {
         println!("LOGGED {m}");
     }
@@ -139,7 +184,19 @@ fn a_panic_is_logged_not_printed() {
         "the logger got the panic's message and location: {stdout}"
     );
     assert!(
-        !stderr.contains("is negative") && !stderr.contains("panics.rs:4"),
+        stdout.contains("BAD true"),
+        "fmi2Instantiate returned NULL: {stdout}"
+    );
+    assert!(
+        stdout
+            .lines()
+            .any(|l| l.starts_with("LOGGED fmi2Instantiate: no table today (at ")),
+        "the instantiate panic is logged: {stdout}"
+    );
+    assert!(
+        !stderr.contains("is negative")
+            && !stderr.contains("no table today")
+            && !stderr.contains("panics.rs:4"),
         "nothing about the FMU's panic on stderr: {stderr}"
     );
     assert!(

@@ -111,7 +111,29 @@ pub unsafe fn instantiate<M: Model>(
         });
         Box::into_raw(comp) as Fmi2Component
     });
-    r.unwrap_or(std::ptr::null_mut())
+    match r {
+        Ok(c) => c,
+        Err(what) => {
+            // No instance: tell the importer through its logger, if it gave one.
+            let _ = super::panics::catch(|| {
+                if let Some(cb) = cb
+                    && let Some(l) = cb.logger
+                {
+                    let logger = CLogger {
+                        logger: l,
+                        env: cb.component_environment,
+                        name: c_message(name.filter(|n| !n.is_empty()).unwrap_or("?")),
+                    };
+                    logger.emit(
+                        Status::Fatal,
+                        LogCategory::StatusFatal,
+                        &format!("fmi2Instantiate: {what}"),
+                    );
+                }
+            });
+            std::ptr::null_mut()
+        }
+    }
 }
 
 /// `fmi2FreeInstance`.
