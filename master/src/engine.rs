@@ -217,7 +217,7 @@ impl<'a> Simulation<'a> {
 
     fn verbose(&self, msg: impl FnOnce() -> String) {
         if self.opts.verbose {
-            eprintln!("landing-master: {}", msg());
+            say!("landing-master: {}", msg());
         }
     }
 
@@ -272,7 +272,7 @@ impl<'a> Simulation<'a> {
                 self.verbose(|| line);
             }
             for w in &self.warnings {
-                eprintln!("landing-master: warning: {w}");
+                say!("landing-master: warning: {w}");
             }
         }
     }

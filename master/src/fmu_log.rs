@@ -70,9 +70,11 @@ impl log::Log for FmuLogger {
             message: r.args().to_string(),
         };
         if line.level <= filter_from_usize(self.echo.load(Ordering::Relaxed)) {
-            eprintln!(
+            say!(
                 "landing-master: FMU log [{}] {}: {}",
-                line.instance, line.level, line.message
+                line.instance,
+                line.level,
+                line.message
             );
         }
         LINES.with(|l| {

@@ -26,6 +26,15 @@
 
 #![deny(unsafe_code)]
 
+/// A line on stderr; a closed stderr is ignored (`eprintln!` panics there, and in the FMU log
+/// callback a panic would unwind into the FMU's C code).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
 pub mod algorithm;
 pub mod condition;
 pub mod domain;

@@ -98,7 +98,7 @@ impl Manipulator for ScenarioManipulator {
                 x.exchange.set_modifier(slot, modifier);
             }
             if self.verbose {
-                eprintln!(
+                say!(
                     "landing-master: t = {t} s: scenario event {} (time {}): {} {}",
                     ev.index + 1,
                     ev.time,

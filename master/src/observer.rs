@@ -215,7 +215,7 @@ impl Observer for StopConditions {
             }
         }
         if flow == Flow::Stop && self.verbose {
-            eprintln!(
+            say!(
                 "landing-master: stop condition {} at t = {t} s",
                 self.fired
                     .iter()

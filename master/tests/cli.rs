@@ -919,6 +919,10 @@ fn a_closed_stdout_or_stderr_is_not_a_crash() {
         // A warning on stderr (the last step is shorter) and the summary on stdout.
         cmd.arg(&fmu)
             .args(["--stop-time", "1", "--step-size", "0.3"]);
+        if closed == "stderr" {
+            // And the library's own lines: the plan, every start value, the FMUs' log lines.
+            cmd.arg("-v");
+        }
         let (out, err) = if closed == "stdout" {
             (std::process::Stdio::piped(), std::process::Stdio::piped())
         } else {
