@@ -82,18 +82,8 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SerializeFMUstate`: magic, format version, GUID, then the snapshot.
     pub fn serialize_state(&self, s: &Snapshot<M>) -> Result<Vec<u8>, String> {
-        let guid = self.meta.guid.as_bytes();
-        let mut out = Vec::with_capacity(64);
-        out.extend_from_slice(STATE_MAGIC);
-        out.extend_from_slice(&STATE_FORMAT_VERSION.to_le_bytes());
-        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-        out.extend_from_slice(guid);
-        codec(u64::MAX)
-            .serialize_into(&mut out, s)
-            .map_err(|e| e.to_string())?;
-        let sum = fnv1a64(&out);
-        out.extend_from_slice(&sum.to_le_bytes());
-        Ok(out)
+        let payload = codec(u64::MAX).serialize(s).map_err(|e| e.to_string())?;
+        Ok(self.seal_payload(&payload))
     }
 
     /// The serialized form of an arbitrary snapshot payload: this instance's header (magic, format
@@ -110,12 +100,6 @@ impl<M: Model> Instance<M> {
         let sum = fnv1a64(&out);
         out.extend_from_slice(&sum.to_le_bytes());
         out
-    }
-
-    /// The payload of a serialized state of this instance (between the header and the checksum).
-    pub fn payload_of<'b>(&self, bytes: &'b [u8]) -> Option<&'b [u8]> {
-        let head = STATE_MAGIC.len() + 8 + self.meta.guid.len();
-        (bytes.len() >= head + 8).then(|| &bytes[head..bytes.len() - 8])
     }
 
     /// `fmi2DeSerializeFMUstate`: refuses foreign, corrupt or differently versioned bytes with a
