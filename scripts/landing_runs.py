@@ -33,7 +33,7 @@ LANDING = ROOT / "fmus" / "landing"  # the parameter sets and scenarios packaged
 STEPPING_ORDER_TYPE = "org.uav-ugv-landing.stepping-order"
 STOP_ON_LANDING = ("ugv.landed", "ugv.crashed")  # --stop-when of a run that ends with the landing
 FLAGS = {"start_time", "stop_time", "step_size", "algorithm", "ssv", "set", "stop_when", "scenario",
-         "output_file", "record", "decimation", "summary_json"}  # master/src/main.rs, `parse_args`
+         "output_file", "record", "decimation", "summary_json", "timeout"}  # master/src/main.rs, `parse_args`
 
 LANDED = "landed"
 CRASHED = "crashed"
@@ -122,32 +122,52 @@ def read_summary(path):
         return None
 
 
+TIMEOUT_EXIT = 3  # the master's exit status when its --timeout stopped the run (master/src/main.rs)
+
+
 class Case:
-    """One finished run: its command line, exit status, stdout / stderr, wall time (s), what `read`
-    made of its CSV (None when the run failed) and its summary (None when not asked for or unreadable)."""
+    """One finished run: its command line, exit status (None when it was killed after `kill_after`),
+    stdout / stderr, wall time (s), what `read` made of its CSV (None when the run failed) and its
+    summary (None when not asked for or unreadable)."""
 
     def __init__(self, args, proc, wall):
         self.args, self.returncode, self.stdout, self.stderr = args, proc.returncode, proc.stdout, proc.stderr
         self.wall, self.data, self.summary = wall, None, None
 
     @property
+    def killed(self):
+        return self.returncode is None
+
+    @property
+    def timed_out(self):
+        """The master's --timeout stopped it, or it was killed for not returning."""
+        return self.killed or self.returncode == TIMEOUT_EXIT
+
+    @property
     def ok(self):
         return self.returncode == 0
 
 
-def run_case(system, *, read=last_row, cwd=None, tmp_prefix=None, master=None, **options):
+def run_case(system, *, read=last_row, cwd=None, tmp_prefix=None, master=None, kill_after=None, **options):
     """Run the master once with `master_args(system, master, **options)` and wait for it.
 
     `output_file=True` / `summary_json=True` put the CSV / summary into a temporary directory removed
     afterwards (a path keeps them there). When the run succeeds and writes a CSV, `read(csv_path)` is
-    `case.data` (read before the directory goes); `case.summary` is the summary JSON when asked for."""
+    `case.data` (read before the directory goes); `case.summary` is the summary JSON when asked for.
+    `kill_after` (s): a master still running then is killed (`case.killed`); the master's own
+    `timeout` option stops a run more gently, between two steps, with its rows and summary written."""
     with tempfile.TemporaryDirectory(prefix=tmp_prefix) as tmp:
         for key, name in [("output_file", "run.csv"), ("summary_json", "summary.json")]:
             if options.get(key) is True:
                 options[key] = pathlib.Path(tmp) / name
         args = master_args(system, master, **options)
         t0 = time.perf_counter()
-        proc = subprocess.run(args, capture_output=True, text=True, cwd=cwd)
+        try:
+            proc = subprocess.run(args, capture_output=True, text=True, cwd=cwd, timeout=kill_after)
+        except subprocess.TimeoutExpired as e:
+            text = lambda b: b.decode(errors="replace") if isinstance(b, bytes) else (b or "")
+            proc = subprocess.CompletedProcess(args, None, text(e.stdout),
+                                               text(e.stderr) + f"\nkilled: still running after {kill_after:g} s")
         case = Case(args, proc, time.perf_counter() - t0)
         if options.get("summary_json") is not None:
             case.summary = read_summary(options["summary_json"])

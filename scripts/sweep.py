@@ -6,9 +6,17 @@ Usage:
 
 Each run is one `landing-master` process on `fmus/Landing.ssp` (TDPAs first in the Gauss-Seidel
 order, stop on `ugv.landed` / `ugv.crashed`), one task per batch of runs, single-threaded inside: the
-parallelism is across runs. The result is one CSV row per run (its parameters, seeds, landing
-summary and wall time) and a table per grid point (landed fraction, landing time, touchdown sink,
-retries, smallest passivity margin) printed at the end.
+parallelism is across runs. The result is one CSV row per run (its parameters, seeds, outcome,
+landing summary and wall time) and a table per grid point (landed fraction, landing time, touchdown
+sink, retries, smallest passivity margin) printed at the end. A progress bar (tqdm, on stderr) shows
+the runs done, the rate, the ETA and the outcomes so far.
+
+Outcome of a run (column `outcome`): `landed` (a touchdown within every limit), `touchdown outside
+the limits` (on the platform, not a crash), `crashed` (hard impact, side or ground strike), `no
+landing` (no touchdown by --stop-time), `timeout` (the master's own --timeout, --run-timeout here,
+stopped it; a master that does not return 10 s later is killed) or `error` (the master failed; the
+column `error` has its message). A failed run is a row like any other, never an exception out of the
+sweep; the exit status is 1 when any run failed (error or timeout).
 
 Parameter spaces (`--grid NAME=SPEC`, repeatable, full factorial):
   SPEC   `a,b,c` (a list), `start:stop:step` (stop included) or `linspace:a:b:n`;
@@ -25,8 +33,14 @@ the manifest); rows are appended as runs finish. `--dry-run` only lists the runs
 Dask: `--dask tcp://scheduler:8786` sends the batches to an existing cluster; `--dask local:N` starts
 a LocalCluster of N single-threaded worker processes. The workers run the master binary and read the
 system at the same absolute paths as here, so a remote cluster needs this checkout (built and
-packaged) at the same path on every worker host, e.g. on a shared file system. Failed batches are
-retried twice (a run is deterministic, so a retry only helps against a lost worker).
+packaged) at the same path on every worker host, e.g. on a shared file system. Before the first run a
+pre-flight check asks every worker whether it sees the master and the system files and stops with the
+workers' names and what they miss. Batches are retried twice (a run is deterministic, so a retry only
+helps against a lost worker); a batch that still fails becomes one error row per run. Task keys name
+the runs (`landing-<run_id>` or `landing-<first run_id>+<n>`), as the dashboard shows them.
+
+Batch size: `--batch auto` (the default) makes about four tasks per worker (at most 16 runs per
+task), so that no core idles at the end of a sweep and a lost task costs little.
 """
 import argparse
 import concurrent.futures as cf
@@ -53,9 +67,16 @@ ALIASES = {
     "turbulence": ["aircraft.turbulence"],
 }
 SEED_VARS = ["aircraft.turb_seed", "link_ag.seed", "link_ga.seed"]
-RESULT_FIELDS = ["status", "landed", "crashed", "landing_time", "touchdown_time", "retries", "dx_td", "dy_td",
+RESULT_FIELDS = ["status", "outcome", "landed", "crashed", "landing_time", "touchdown_time", "retries", "dx_td", "dy_td",
                  "dvz_td", "dvxy_td", "pc_active_fraction_a", "pc_active_fraction_g", "min_margin_a",
                  "min_margin_g", "end_time", "wall_s", "error"]
+
+
+TIMEOUT = "timeout"
+ERROR = "error"
+FAILED = (TIMEOUT, ERROR)  # outcomes of a run that did not finish
+KILL_GRACE_S = 10.0  # a master that ignores its --timeout this much longer is killed (stuck in an FMU call)
+MAX_BATCH = 16
 
 
 def parse_spec(spec):
@@ -116,7 +137,8 @@ def master_options(run, opts):
     """The master options of one run (see `landing_runs.master_args`)."""
     sets = list(opts["sets"]) + [f"{var}={seed}" for var, seed in zip(SEED_VARS, run["seeds"])]
     sets += [f"{target}={value}" for name, value in run["params"].items() for target in ALIASES.get(name, [name])]
-    return {"stop_time": opts["stop_time"], "stop_when": STOP_ON_LANDING, "ssv": list(opts["ssv"]), "set": sets}
+    return {"stop_time": opts["stop_time"], "stop_when": STOP_ON_LANDING, "ssv": list(opts["ssv"]), "set": sets,
+            "timeout": opts.get("run_timeout")}
 
 
 def master_args(run, opts):
@@ -124,26 +146,78 @@ def master_args(run, opts):
     return landing_runs.master_args(opts["system"], opts["master"], **master_options(run, opts))
 
 
-def run_batch(batch, opts):
-    """Run a batch of runs one after the other; returns one result dict per run (never raises for a
-    failed run: its row says status=error and why)."""
-    out = []
-    for run in batch:
+def outcome_of(case):
+    """The outcome of one finished master process (see the module doc) and its error message ("" when
+    the run finished)."""
+    s = case.summary or {}
+    if case.timed_out:
+        tail = case.stderr.strip().splitlines()[-1:] or ["timeout"]
+        return TIMEOUT, s.get("error") or tail[0]
+    if not case.ok:
+        tail = case.stderr.strip().splitlines()[-1:] or [f"exit {case.returncode}"]
+        return ERROR, s.get("error") or tail[0]
+    landing = landing_runs.landing_of(s)
+    touchdown = "landing_time" in landing or "touchdown_time" in landing
+    return landing_runs.outcome(landing.get("landed"), landing.get("crashed"), touchdown), ""
+
+
+def run_one(run, opts):
+    """One run as a result row; never raises (a failure to start the master is an error row too)."""
+    t0 = time.perf_counter()
+    try:
         case = landing_runs.run_case(opts["system"], master=opts["master"], cwd=opts["root"], tmp_prefix="sweep-",
-                                     **master_options(run, opts), summary_json=True)
-        s = case.summary or {}
-        row = {"status": "ok", "wall_s": round(case.wall, 4), "error": ""}
-        if not case.ok:
-            row["status"] = "error"
-            row["error"] = (s.get("error") or case.stderr.strip().splitlines()[-1:] or ["exit %d" % case.returncode])
-            row["error"] = row["error"] if isinstance(row["error"], str) else " ".join(row["error"])
-        landing = landing_runs.landing_of(s)
-        for k in RESULT_FIELDS:
-            if k in landing:
-                row[k] = landing[k]
-        row["end_time"] = s.get("end_time", "")
-        out.append((run, row))
-    return out
+                                     **master_options(run, opts), summary_json=True,
+                                     kill_after=opts["run_timeout"] + KILL_GRACE_S)
+    except Exception as e:  # noqa: BLE001 - e.g. the binary vanished, no space for the temporary directory
+        return {"status": ERROR, "outcome": ERROR, "wall_s": round(time.perf_counter() - t0, 4),
+                "error": f"{type(e).__name__}: {e}"}
+    outcome, error = outcome_of(case)
+    row = {"status": "ok" if outcome not in FAILED else outcome, "outcome": outcome, "wall_s": round(case.wall, 4),
+           "error": error}
+    s = case.summary or {}
+    landing = landing_runs.landing_of(s)
+    for k in RESULT_FIELDS:
+        if k in landing:
+            row[k] = landing[k]
+    row["end_time"] = s.get("end_time", "")
+    return row
+
+
+def run_batch(batch, opts):
+    """Run a batch of runs one after the other; returns (run, result row) per run and never raises
+    for a failed run: its row says which outcome and why."""
+    return [(run, run_one(run, opts)) for run in batch]
+
+
+def failed_batch(batch, why):
+    """The rows of a batch whose task failed for good (e.g. its workers died): one error row per run."""
+    return [(run, {"status": ERROR, "outcome": ERROR, "wall_s": "", "error": why}) for run in batch]
+
+
+def batch_size(n_runs, n_workers):
+    """Runs per task: about four tasks per worker (load balance at the end of a sweep; a lost task
+    costs little), at most MAX_BATCH runs (the per-task overhead is already small then)."""
+    return max(1, min(MAX_BATCH, math.ceil(n_runs / (4 * max(1, n_workers)))))
+
+
+def task_key(batch):
+    """A Dask task key that names the runs of a batch."""
+    rid = batch[0]["run_id"]
+    return f"landing-{rid}" if len(batch) == 1 else f"landing-{rid}+{len(batch) - 1}"
+
+
+def preflight(opts):
+    """Why this process cannot run the sweep's masters (a list of reasons; empty when it can). Runs on
+    every Dask worker too, so it checks only paths, with no import of this checkout."""
+    import os.path
+
+    why = []
+    if not os.access(opts["master"], os.X_OK):
+        why.append(f"no executable master at {opts['master']}")
+    for f in [opts["system"], *opts["ssv"]]:
+        if not os.path.exists(f):
+            why.append(f"no {f}")
+    return why
 
 
 def batches(runs, size):
@@ -210,13 +284,39 @@ def print_table(table, file=sys.stdout):
         print("| " + " | ".join(str(row[c]) for c in cols) + " |", file=file)
 
 
-def execute(todo, opts, n_jobs, dask_address, batch_size, on_result):
-    """Run the batches locally (n_jobs processes) or on Dask; call on_result(run, row) as they finish."""
-    work = batches(todo, batch_size)
+class Progress:
+    """The sweep's progress bar (tqdm on stderr): runs done of the total, rate, ETA, outcome counts."""
+
+    def __init__(self, total, enabled):
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=total, unit="run", disable=not enabled, dynamic_ncols=True, file=sys.stderr,
+                        smoothing=0.05, mininterval=0.5 if sys.stderr.isatty() else 10.0)
+        self.counts = {}
+
+    def done(self, row):
+        self.counts[row["outcome"]] = self.counts.get(row["outcome"], 0) + 1
+        self.bar.set_postfix_str(", ".join(f"{k} {v}" for k, v in sorted(self.counts.items())), refresh=False)
+        self.bar.update(1)
+
+    def close(self):
+        self.bar.close()
+
+
+def execute(todo, opts, n_jobs, dask_address, batch, on_result):
+    """Run the runs in batches locally (n_jobs processes) or on Dask; call on_result(run, row) as they
+    finish. `batch` is the runs per task, or None for `batch_size`. Never raises for a failed run or
+    task; raises SystemExit when the pre-flight check fails."""
     if dask_address is None:
+        size = batch or batch_size(len(todo), n_jobs)
         with cf.ThreadPoolExecutor(max_workers=n_jobs) as pool:  # each thread waits on one master process
-            for fut in cf.as_completed([pool.submit(run_batch, b, opts) for b in work]):
-                for run, row in fut.result():
+            futures = {pool.submit(run_batch, b, opts): b for b in batches(todo, size)}
+            for fut in cf.as_completed(futures):
+                try:
+                    results = fut.result()
+                except Exception as e:  # noqa: BLE001 - run_one does not raise; this is a bug guard
+                    results = failed_batch(futures[fut], f"task failed: {type(e).__name__}: {e}")
+                for run, row in results:
                     on_result(run, row)
         return
     import cloudpickle
@@ -236,9 +336,24 @@ def execute(todo, opts, n_jobs, dask_address, batch_size, on_result):
     else:
         client = Client(dask_address)
     try:
-        futures = client.map(run_batch, work, opts=opts, retries=2, pure=False)
+        workers = client.scheduler_info()["workers"]
+        if not workers:
+            sys.exit(f"sweep: the Dask scheduler {dask_address} has no workers")
+        problems = {w: why for w, why in client.run(preflight, opts).items() if why}
+        if problems:
+            sys.exit("sweep: pre-flight check failed; these Dask workers cannot run the landing (the workers need "
+                     "this checkout, built and packaged, at the same path):\n"
+                     + "\n".join(f"  {w}: {'; '.join(why)}" for w, why in sorted(problems.items())))
+        n_threads = sum(w.get("nthreads", 1) for w in workers.values())
+        work = batches(todo, batch or batch_size(len(todo), n_threads))
+        futures = client.map(run_batch, work, opts=opts, retries=2, pure=False, key=[task_key(b) for b in work])
+        batch_of = {f.key: b for f, b in zip(futures, work)}
         for fut in as_completed(futures):
-            for run, row in fut.result():
+            try:
+                results = fut.result()
+            except Exception as e:  # noqa: BLE001 - e.g. KilledWorker after its retries: rows, not a crash
+                results = failed_batch(batch_of[fut.key], f"task {fut.key} failed: {type(e).__name__}: {e}")
+            for run, row in results:
                 on_result(run, row)
     finally:
         client.close()
@@ -259,7 +374,10 @@ def main(argv=None):
     ap.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "sweep.csv")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="local processes (default: cores)")
     ap.add_argument("--dask", metavar="ADDRESS", help="tcp://host:port of a Dask scheduler, or local:N")
-    ap.add_argument("--batch", type=int, default=4, help="runs per task (default 4, about 1-3 s)")
+    ap.add_argument("--batch", default="auto", help="runs per task, or auto (about four tasks per worker)")
+    ap.add_argument("--run-timeout", type=float, default=120.0, metavar="S",
+                    help="wall-clock limit of one run (the master's --timeout; default 120 s, a landing takes < 2 s)")
+    ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     ap.add_argument("--resume", action="store_true", help="skip the runs already in --out")
     ap.add_argument("--dry-run", action="store_true", help="list the runs and exit")
     a = ap.parse_args(argv)
@@ -268,8 +386,19 @@ def main(argv=None):
         dims = parse_grid(a.grid)
     except ValueError as e:
         ap.error(str(e))
-    if a.seeds < 1 or a.jobs < 1 or a.batch < 1:
-        ap.error("--seeds, --jobs and --batch must be >= 1")
+    if a.batch == "auto":
+        a.batch = None
+    else:
+        try:
+            a.batch = int(a.batch)
+        except ValueError:
+            ap.error(f"--batch: {a.batch!r} is neither a number nor auto")
+        if a.batch < 1:
+            ap.error("--batch must be >= 1")
+    if a.seeds < 1 or a.jobs < 1:
+        ap.error("--seeds and --jobs must be >= 1")
+    if not (a.run_timeout > 0 and math.isfinite(a.run_timeout)):
+        ap.error("--run-timeout must be a positive number of seconds")
     for f in a.ssv:
         if not f.exists():
             ap.error(f"--ssv {f}: no such file")
@@ -283,7 +412,10 @@ def main(argv=None):
     if why := landing_runs.missing(a.system):
         sys.exit(why)
     opts = {"master": str(landing_runs.master_path().resolve()), "system": str(a.system.resolve()), "root": str(ROOT),
-            "stop_time": a.stop_time, "ssv": [str(f.resolve()) for f in a.ssv], "sets": a.sets}
+            "stop_time": a.stop_time, "ssv": [str(f.resolve()) for f in a.ssv], "sets": a.sets,
+            "run_timeout": a.run_timeout}
+    if why := preflight(opts):
+        sys.exit("sweep: pre-flight check failed: " + "; ".join(why))
 
     done = read_done(a.out) if a.resume else set()
     todo = [r for r in runs if r["run_id"] not in done]
@@ -305,21 +437,31 @@ def main(argv=None):
         if not append:
             w.writeheader()
 
+        progress = Progress(len(todo), enabled=not a.no_progress)
+
         def on_result(run, res):
             row = {"run_id": run["run_id"], "replicate": run["replicate"], **run["params"],
                    **dict(zip(SEED_VARS, run["seeds"])), **res}
             w.writerow(row)
             f.flush()
             rows.append({k: str(v) for k, v in row.items()})
+            progress.done(row)
 
-        execute(todo, opts, a.jobs, a.dask, a.batch, on_result)
+        try:
+            execute(todo, opts, a.jobs, a.dask, a.batch, on_result)
+        finally:
+            progress.close()
     wall = time.perf_counter() - t0
     n_err = sum(1 for r in rows if r.get("status") != "ok")
     print(f"{len(todo)} runs in {wall:.1f} s ({len(runs) - len(todo)} already done), {n_err} failed; rows in {a.out}")
     print_table(aggregate(rows, names))
+    outcomes = {}
+    for r in rows:
+        outcomes[r.get("outcome", "")] = outcomes.get(r.get("outcome", ""), 0) + 1
+    print("outcomes: " + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
     for r in rows:
         if r.get("status") != "ok":
-            print(f"failed: {r['run_id']} {r.get('error', '')}", file=sys.stderr)
+            print(f"failed ({r.get('outcome')}): {r['run_id']} {r.get('error', '')}", file=sys.stderr)
     return 1 if n_err else 0
 
 
