@@ -16,6 +16,7 @@ them print or store the command line.
 """
 import csv
 import json
+import math
 import os
 import pathlib
 import subprocess
@@ -184,3 +185,15 @@ def outcome(landed, crashed, touchdown):
 def landing_of(summary):
     """The landing report of a summary JSON (empty when there is none)."""
     return (summary or {}).get("domain", {}).get("landing", {})
+
+
+def wilson(k, n, z=1.96):
+    """Wilson score interval of k successes in n trials (95 % for z = 1.96):
+    (p + z^2/2n -+ z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n); (0, 1) for n = 0."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    den = 1.0 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return (max(0.0, mid - half), min(1.0, mid + half))

@@ -28,27 +28,15 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # also when loaded by path
 import landing_runs  # noqa: E402
-from landing_runs import LANDED, LANDING, SYSTEM  # noqa: E402
+from landing_runs import LANDED, LANDING, SYSTEM, wilson  # noqa: E402
 
 DELAYS = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
 RECORD = ["ugv.landed", "ugv.crashed", "ugv.touchdown", "ugv.t_td", "ugv.td_outcome", "ugv.dvz_td",
           "ugv.dx_td", "ugv.dy_td", "ugv.dvxy_td", "tdpa_a.n_retry"]
-Z = 1.96
 
 
 def master():
     return landing_runs.master_or_exit("touchdown_study.py: {} not found (cargo build --release -p landing-master)")
-
-
-def wilson(k, n, z=Z):
-    """Wilson score interval of k successes in n trials."""
-    if n == 0:
-        return (0.0, 1.0)
-    p = k / n
-    den = 1.0 + z * z / n
-    mid = (p + z * z / (2 * n)) / den
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
-    return (max(0.0, mid - half), min(1.0, mid + half))
 
 
 def one(system, ssv, delay, seed, on, sets):
