@@ -248,19 +248,13 @@ fn convert_var(sv: &schema::ScalarVariable) -> VarInfo {
 
 /// The `unit` of every Real and Integer variable of the FMU's modelDescription.xml by name (the
 /// `fmi` crate's schema does not read it): the variable's own, else that of its declared type. An
-/// FMU whose description cannot be read here gives none (its import reports the problem).
-fn variable_units(fmu: &[u8]) -> HashMap<String, String> {
+/// FMU whose description cannot be read here gives none (its import reports the problem). Read from
+/// the folder the import extracted, not inflated a second time.
+fn variable_units(dir: &Path) -> HashMap<String, String> {
     let mut units = HashMap::new();
-    let Ok(mut zip) = zip::ZipArchive::new(Cursor::new(fmu)) else {
+    let Ok(text) = std::fs::read_to_string(dir.join("modelDescription.xml")) else {
         return units;
     };
-    let mut text = String::new();
-    let Ok(mut f) = zip.by_name("modelDescription.xml") else {
-        return units;
-    };
-    if std::io::Read::read_to_string(&mut f, &mut text).is_err() {
-        return units;
-    }
     let Ok(root) = crate::xml::parse(&text, "modelDescription.xml") else {
         return units;
     };
@@ -297,15 +291,17 @@ fn variable_units(fmu: &[u8]) -> HashMap<String, String> {
     units
 }
 
-/// The FMU's linux64 library checked before anything maps it ([`crate::elf::problem`]).
-fn check_library(fmu: &[u8], model_identifier: &str, label: &str) -> Result<()> {
+/// The FMU's linux64 library checked before anything maps it ([`crate::elf::problem`]), read from
+/// the folder the import extracted (`dir`); the archive only names the platforms when it is missing.
+fn check_library(fmu: &[u8], dir: &Path, model_identifier: &str, label: &str) -> Result<()> {
     let entry = format!("binaries/linux64/{model_identifier}.so");
-    let mut zip = zip::ZipArchive::new(Cursor::new(fmu)).map_err(|e| {
-        Error::fmu(format!(
-            "the FMU {label} is not a readable zip archive: {e}"
-        ))
-    })?;
-    if zip.index_for_name(&entry).is_none() {
+    let path = dir.join(&entry);
+    if !path.is_file() {
+        let zip = zip::ZipArchive::new(Cursor::new(fmu)).map_err(|e| {
+            Error::fmu(format!(
+                "the FMU {label} is not a readable zip archive: {e}"
+            ))
+        })?;
         let mut platforms: Vec<String> = zip
             .file_names()
             .filter_map(|n| n.strip_prefix("binaries/")?.split('/').next())
@@ -323,11 +319,7 @@ fn check_library(fmu: &[u8], model_identifier: &str, label: &str) -> Result<()> 
             }
         )));
     }
-    let mut f = zip
-        .by_name(&entry)
-        .map_err(|e| Error::fmu(format!("the FMU {label}: cannot read {entry}: {e}")))?;
-    let mut so = Vec::new();
-    std::io::Read::read_to_end(&mut f, &mut so)
+    let so = std::fs::read(&path)
         .map_err(|e| Error::fmu(format!("the FMU {label}: cannot read {entry}: {e}")))?;
     match crate::elf::problem(&so) {
         Some(why) => Err(Error::fmu(format!(
@@ -338,9 +330,9 @@ fn check_library(fmu: &[u8], model_identifier: &str, label: &str) -> Result<()> 
 }
 
 fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
-    let units = variable_units(&bytes);
     let import: Fmi2Import = fmi::import::new(Cursor::new(&bytes[..]))
         .map_err(|e| Error::fmu(format!("cannot import the FMU {label}: {e}")))?;
+    let units = variable_units(import.archive_path());
     let md = import.model_description();
     let Some(cs) = md.co_simulation.as_ref() else {
         return Err(Error::fmu(format!(
@@ -349,7 +341,7 @@ fn import_model(source: &str, label: String, bytes: Vec<u8>) -> Result<Model> {
     };
     let can_handle_variable_step = cs.can_handle_variable_communication_step_size == Some(true);
     if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
-        check_library(&bytes, &cs.model_identifier, &label)?;
+        check_library(&bytes, import.archive_path(), &cs.model_identifier, &label)?;
     }
     let mut vars = Vec::new();
     let mut by_name = HashMap::new();

@@ -81,6 +81,40 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
+/// Line numbers of increasing offsets in one pass: the elements' start lines cost O(n) per document,
+/// not O(n) per element (`line_col` from the start of a 50 kB model description for each of its
+/// ~1,000 elements made parsing a fifth of the master's start-up).
+struct Lines<'a> {
+    text: &'a [u8],
+    offset: usize,
+    line: usize,
+}
+
+impl<'a> Lines<'a> {
+    fn new(text: &'a str) -> Self {
+        Lines {
+            text: text.as_bytes(),
+            offset: 0,
+            line: 1,
+        }
+    }
+
+    /// The line of `offset`; offsets must not decrease (they are event positions), else this counts
+    /// from the start again.
+    fn line_at(&mut self, offset: usize) -> usize {
+        let offset = offset.min(self.text.len());
+        if offset < self.offset {
+            (self.offset, self.line) = (0, 1);
+        }
+        self.line += self.text[self.offset..offset]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        self.offset = offset;
+        self.line
+    }
+}
+
 fn element_from(start: &BytesStart, line: usize, file: &str) -> Result<Element> {
     let name = String::from_utf8_lossy(start.name().as_ref()).into_owned();
     let local = local_name(&name).to_string();
@@ -114,6 +148,7 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
     reader.config_mut().trim_text(true);
     let mut stack: Vec<Element> = Vec::new();
     let mut root: Option<Element> = None;
+    let mut lines = Lines::new(text);
     loop {
         let pos = reader.buffer_position() as usize;
         let ev = reader.read_event().map_err(|e| {
@@ -121,11 +156,11 @@ pub fn parse(text: &str, file: &str) -> Result<Element> {
             Error::syntax(format!("{file} line {l} column {c}: malformed XML: {e}"))
         })?;
         // `pos` is where this event's markup started (after the previous event).
-        let start_line = || {
+        let mut start_line = || {
             let skip = text[pos.min(text.len())..]
                 .find('<')
                 .map_or(pos, |i| pos + i);
-            line_col(text, skip).0
+            lines.line_at(skip)
         };
         match ev {
             Event::Start(s) => {
@@ -227,5 +262,19 @@ mod tests {
     fn line_col_counts_from_one() {
         assert_eq!(line_col("ab\ncd", 0), (1, 1));
         assert_eq!(line_col("ab\ncd", 4), (2, 2));
+    }
+
+    #[test]
+    fn incremental_lines_agree_with_line_col() {
+        let text = "a\nbb\n\nccc\nd";
+        let mut lines = Lines::new(text);
+        for offset in [0, 1, 2, 3, 5, 6, 7, 11, 12, 99] {
+            assert_eq!(
+                lines.line_at(offset),
+                line_col(text, offset).0,
+                "offset {offset}"
+            );
+        }
+        assert_eq!(lines.line_at(2), 2, "a smaller offset counts again");
     }
 }
