@@ -98,6 +98,9 @@ impl<'a> Simulation<'a> {
         let (gs, order_source) = options::gauss_seidel_order(sys, &opts)?;
 
         let mut x = Instances::new(sys, grid);
+        if opts.profile {
+            x.enable_profile();
+        }
         let mut manipulators: Vec<Box<dyn Manipulator + 'a>> = Vec::new();
         if let Some(p) = &opts.input_file {
             manipulators.push(Box::new(InputTable::load(p, sys)?));
@@ -461,6 +464,7 @@ impl<'a> Simulation<'a> {
             rows_written: 0,
             output_file: None,
             domain: Vec::new(),
+            fmi_profile: self.x.profile.as_deref().cloned(),
         };
         for m in &self.manipulators {
             m.contribute(&mut summary);

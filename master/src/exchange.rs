@@ -260,12 +260,20 @@ impl Exchange {
         self.outs[c].get(fmu)
     }
 
-    /// Compute the inputs of `c` from the newest outputs (transformations and modifiers applied) and
-    /// set them.
-    pub(crate) fn set_inputs(&mut self, c: usize, fmu: &mut InstanceCS) -> FmiResult {
-        if self.in_links[c].is_empty() {
-            return Ok(());
-        }
+    /// Whether any connection drives an input of `c`.
+    pub(crate) fn has_inputs(&self, c: usize) -> bool {
+        !self.in_links[c].is_empty()
+    }
+
+    /// Set the inputs of `c` computed by [`Exchange::compute_inputs`] (the FMI calls only, apart
+    /// so that `--profile` can time them without the master's own work).
+    pub(crate) fn put_inputs(&self, c: usize, fmu: &mut InstanceCS) -> FmiResult {
+        self.ins[c].set(fmu)
+    }
+
+    /// Compute the inputs of `c` from the newest outputs (transformations and modifiers applied)
+    /// into its input values, without an FMI call.
+    pub(crate) fn compute_inputs(&mut self, c: usize) {
         for &li in &self.in_links[c] {
             let l = &self.links[li];
             let src = &self.outs[l.src];
@@ -310,6 +318,5 @@ impl Exchange {
                 }
             }
         }
-        self.ins[c].set(fmu)
     }
 }

@@ -10,6 +10,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 
 use crate::error::{Error, Result};
 use crate::exchange::{Exchange, Probe, Typed, ok};
+use crate::profile::{CallKind, FmiProfile};
 use crate::system::{System, VarRef};
 use crate::time_grid::TimeGrid;
 use crate::value::Value;
@@ -55,6 +56,8 @@ pub struct Instances<'a> {
     pub(crate) clock: Clock,
     /// The first instance that ended the simulation (`fmi2Discard` with `fmi2Terminated`).
     pub(crate) ended: Option<crate::summary::Ended>,
+    /// The time inside the FMI calls of the steps, with `--profile` only ([`crate::profile`]).
+    pub(crate) profile: Option<Box<FmiProfile>>,
 }
 
 impl<'a> Instances<'a> {
@@ -71,6 +74,24 @@ impl<'a> Instances<'a> {
                 stepping: false,
             },
             ended: None,
+            profile: None,
+        }
+    }
+
+    /// Time the FMI calls of the steps from now on ([`crate::profile`]).
+    pub(crate) fn enable_profile(&mut self) {
+        let names = self.sys.components.iter().map(|c| c.name.clone()).collect();
+        self.profile = Some(Box::new(FmiProfile::new(names)));
+    }
+
+    /// The profile to add to, when profiling and the steps have begun (the initialization's calls
+    /// are not counted: the summary's wall time is that of the steps). A free function over the
+    /// two fields, so that the caller can still borrow the FMUs and the exchange.
+    #[inline]
+    fn timing(profile: &mut Option<Box<FmiProfile>>, clock: Clock) -> Option<&mut FmiProfile> {
+        match profile {
+            Some(p) if clock.stepping => Some(p),
+            _ => None,
         }
     }
 
@@ -204,7 +225,14 @@ impl<'a> Instances<'a> {
 
     /// Read the connected outputs of `c` into the exchange.
     pub fn get_outputs(&mut self, c: usize) -> Result<()> {
-        if let Err(e) = self.exchange.get_outputs(c, &mut self.fmus[c]) {
+        let r = match Self::timing(&mut self.profile, self.clock) {
+            None => self.exchange.get_outputs(c, &mut self.fmus[c]),
+            Some(p) => {
+                let (ex, fmu) = (&mut self.exchange, &mut self.fmus[c]);
+                p.time(c, CallKind::Get, || ex.get_outputs(c, fmu))
+            }
+        };
+        if let Err(e) = r {
             return Err(self.fmi_error(c, e, ""));
         }
         Ok(())
@@ -212,7 +240,18 @@ impl<'a> Instances<'a> {
 
     /// Set the connected inputs of `c` from the exchange's newest outputs.
     pub fn set_inputs(&mut self, c: usize) -> Result<()> {
-        if let Err(e) = self.exchange.set_inputs(c, &mut self.fmus[c]) {
+        if !self.exchange.has_inputs(c) {
+            return Ok(());
+        }
+        self.exchange.compute_inputs(c);
+        let r = match Self::timing(&mut self.profile, self.clock) {
+            None => self.exchange.put_inputs(c, &mut self.fmus[c]),
+            Some(p) => {
+                let (ex, fmu) = (&self.exchange, &mut self.fmus[c]);
+                p.time(c, CallKind::Set, || ex.put_inputs(c, fmu))
+            }
+        };
+        if let Err(e) = r {
             return Err(self.fmi_error(c, e, " (connected inputs)"));
         }
         Ok(())
@@ -224,7 +263,14 @@ impl<'a> Instances<'a> {
     /// it is kept in [`Instances::ended`] (with `fmi2LastSuccessfulTime` and what the FMU logged),
     /// the step goes on with the other instances, and the run ends after it.
     pub fn do_step(&mut self, c: usize, t: f64, dt: f64) -> Result<()> {
-        let r = ok(self.fmus[c].do_step(t, dt, true), "fmi2DoStep");
+        let r = match Self::timing(&mut self.profile, self.clock) {
+            None => self.fmus[c].do_step(t, dt, true),
+            Some(p) => {
+                let fmu = &mut self.fmus[c];
+                p.time(c, CallKind::DoStep, || fmu.do_step(t, dt, true))
+            }
+        };
+        let r = ok(r, "fmi2DoStep");
         if let Err((_, Fmi2Error::Discard)) = r
             && matches!(self.fmus[c].terminated(), Ok(true))
         {
@@ -281,7 +327,12 @@ impl<'a> Instances<'a> {
     pub(crate) fn read(&mut self, p: &mut Probe) -> Result<()> {
         let mut failure = None;
         for (c, t) in p.per.iter_mut() {
-            if let Err(e) = t.get(&mut self.fmus[*c]) {
+            let fmu = &mut self.fmus[*c];
+            let r = match Self::timing(&mut self.profile, self.clock) {
+                None => t.get(fmu),
+                Some(prof) => prof.time(*c, CallKind::Observe, || t.get(fmu)),
+            };
+            if let Err(e) = r {
                 failure = Some((*c, e));
                 break;
             }

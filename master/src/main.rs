@@ -180,6 +180,11 @@ struct RunArgs {
     /// Write the summary (or the error) as JSON
     #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
     summary_json: Option<PathBuf>,
+    /// Time every FMI call of the steps (fmi2DoStep per instance, the connections' gets and sets,
+    /// the observers' reads) and add the sums to the summary (fmi_profile in the JSON); off by
+    /// default because reading the clock around each call costs time of its own
+    #[arg(long)]
+    profile: bool,
     /// Wall-clock limit of the run, s: when it is reached (checked after every step), the run
     /// stops after that step, the rows recorded so far are written, the summary is printed and
     /// written, and landing-master exits with status 3
@@ -368,6 +373,7 @@ fn resolve_run(a: RunArgs) -> Result<RunCli, Error> {
         None => LogLevel::Warning,
     };
     o.verbose = log_level >= LogLevel::Info;
+    o.profile = a.profile;
     let progress = if a.progress {
         true
     } else if a.no_progress {

@@ -86,6 +86,8 @@ pub struct Options {
     pub keep_series: bool,
     /// Print the order, the lagged edges and every applied event to stderr.
     pub verbose: bool,
+    /// Time the FMI calls of the steps ([`crate::profile`]; the summary's `fmi_profile`).
+    pub profile: bool,
 }
 
 impl Default for Options {
@@ -107,6 +109,7 @@ impl Default for Options {
             output_file: None,
             keep_series: true,
             verbose: false,
+            profile: false,
         }
     }
 }

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use crate::domain::DomainReport;
 use crate::options::OrderSource;
+use crate::profile::FmiProfile;
 
 /// Why the run ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,6 +70,8 @@ pub struct Summary {
     pub rows_written: usize,
     pub output_file: Option<PathBuf>,
     pub domain: Vec<DomainReport>,
+    /// The time inside the FMI calls of the steps (`--profile` only).
+    pub fmi_profile: Option<FmiProfile>,
 }
 
 /// Compact number formatting for people (`42.37`, `1.2e-9`, `7964`).
@@ -134,7 +137,7 @@ impl Summary {
             })),
             _ => None,
         };
-        serde_json::json!({
+        let mut v = serde_json::json!({
             "system": self.system,
             "algorithm": self.algorithm,
             "order": self.order,
@@ -163,7 +166,12 @@ impl Summary {
             "rows_written": self.rows_written,
             "output_file": self.output_file.as_ref().map(|p| p.display().to_string()),
             "domain": domain,
-        })
+        });
+        // Only with --profile, so that the JSON of an ordinary run is unchanged.
+        if let (Some(p), Some(m)) = (&self.fmi_profile, v.as_object_mut()) {
+            m.insert("fmi_profile".to_string(), p.to_json());
+        }
+        v
     }
 }
 
@@ -239,6 +247,31 @@ impl fmt::Display for Summary {
             fmt_g(self.steps_per_second.round())
         )?;
         writeln!(f, "real-time factor  {}", fmt_g(self.real_time_factor))?;
+        if let Some(p) = &self.fmi_profile {
+            let floor = p.floor();
+            writeln!(
+                f,
+                "inside FMI calls  {} s of the steps' {} s ({}%; doStep, connection get/set), observer reads {} s",
+                fmt_g(floor),
+                fmt_g(self.wall_time),
+                fmt_g(if self.wall_time > 0.0 {
+                    100.0 * floor / self.wall_time
+                } else {
+                    0.0
+                }),
+                fmt_g(p.observe_total())
+            )?;
+            for (i, name) in p.instances.iter().enumerate() {
+                writeln!(
+                    f,
+                    "  {:<16} doStep {} s, get {} s, set {} s",
+                    name,
+                    fmt_g(p.do_step[i].as_secs_f64()),
+                    fmt_g(p.get[i].as_secs_f64()),
+                    fmt_g(p.set[i].as_secs_f64())
+                )?;
+            }
+        }
         if let Some(p) = &self.output_file {
             writeln!(
                 f,

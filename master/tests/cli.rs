@@ -952,3 +952,52 @@ fn a_closed_stdout_or_stderr_is_not_a_crash() {
         );
     }
 }
+
+/// `--profile` adds the time inside the FMI calls of the steps to the summary (text and JSON), per
+/// instance and call kind, and changes nothing else: the CSV is the same bytes as without it, and
+/// a run without it has no `fmi_profile`.
+#[test]
+fn profile_times_the_fmi_calls_and_changes_no_result() {
+    let d = folder_system("cli_profile", &data("series.ssd"), &[]);
+    let out = scratch("cli_profile_out");
+    let run = |name: &str, extra: &[&str]| {
+        let csv = out.join(format!("{name}.csv"));
+        let json = out.join(format!("{name}.json"));
+        let mut args = vec![
+            d.to_str().unwrap().to_string(),
+            "--stop-time".into(),
+            "2".into(),
+            format!("--output-file={}", csv.display()),
+            format!("--summary-json={}", json.display()),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = cli(&argv);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        (std::fs::read(&csv).unwrap(), v, text(&o.stdout))
+    };
+    let (plain_csv, plain, _) = run("plain", &[]);
+    let (prof_csv, prof, stdout) = run("profiled", &["--profile"]);
+    assert!(plain_csv == prof_csv, "the CSV changed with --profile");
+    assert!(plain.get("fmi_profile").is_none());
+    let p = &prof["fmi_profile"];
+    let instances: Vec<&String> = p["do_step_s"].as_object().unwrap().keys().collect();
+    assert_eq!(instances.len(), 3, "{p}");
+    for kind in ["do_step_s", "get_s", "set_s", "observer_get_s"] {
+        for (name, s) in p[kind].as_object().unwrap() {
+            let s = s.as_f64().unwrap();
+            assert!(s >= 0.0 && s.is_finite(), "{kind} {name} {s}");
+        }
+    }
+    let floor = p["floor_s"].as_f64().unwrap();
+    let sum = p["do_step_total_s"].as_f64().unwrap()
+        + p["get_total_s"].as_f64().unwrap()
+        + p["set_total_s"].as_f64().unwrap();
+    assert!((floor - sum).abs() <= 1e-12 * sum.max(1.0), "{floor} {sum}");
+    assert!(floor > 0.0 && floor <= prof["wall_time_s"].as_f64().unwrap());
+    // Every step: three doSteps and three output reads; sets only for the connected instances.
+    assert!(p["calls"].as_u64().unwrap() >= 200 * 6, "{p}");
+    assert!(stdout.contains("inside FMI calls  "), "{stdout}");
+}
