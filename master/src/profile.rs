@@ -28,6 +28,19 @@ pub(crate) enum CallKind {
     Observe,
 }
 
+/// The median time of an empty timed interval (two clock reads), the bias of every timed call.
+fn clock_overhead() -> Duration {
+    let mut d: Vec<Duration> = (0..1001)
+        .map(|_| {
+            let s = Instant::now();
+            std::hint::black_box(());
+            s.elapsed()
+        })
+        .collect();
+    d.sort_unstable();
+    d[d.len() / 2]
+}
+
 /// Accumulated time inside the FMI calls of each instance, by call kind.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct FmiProfile {
@@ -39,6 +52,12 @@ pub struct FmiProfile {
     pub observe: Vec<Duration>,
     /// Number of timed calls (all kinds).
     pub calls: u64,
+    /// Number of timed calls of the floor's kinds (doStep, connection get and set).
+    pub floor_calls: u64,
+    /// The time an empty timed interval measures on this machine (the median of 1001 at the
+    /// start of the run): every timed call includes it once, so a floor corrected for the
+    /// instrumentation is `floor - floor_calls * clock_overhead`.
+    pub clock_overhead: Duration,
 }
 
 impl FmiProfile {
@@ -51,6 +70,8 @@ impl FmiProfile {
             set: vec![Duration::ZERO; n],
             observe: vec![Duration::ZERO; n],
             calls: 0,
+            floor_calls: 0,
+            clock_overhead: clock_overhead(),
         }
     }
 
@@ -68,6 +89,7 @@ impl FmiProfile {
         };
         *slot += d;
         self.calls += 1;
+        self.floor_calls += u64::from(kind != CallKind::Observe);
         r
     }
 
@@ -107,6 +129,8 @@ impl FmiProfile {
             "observer_get_total_s": self.observe_total(),
             "floor_s": self.floor(),
             "calls": self.calls,
+            "floor_calls": self.floor_calls,
+            "clock_overhead_per_call_s": self.clock_overhead.as_secs_f64(),
         })
     }
 }
