@@ -84,13 +84,22 @@ impl DomainReport {
 }
 
 /// A domain observer. The engine reads [`DomainObserver::variables`] after every step (numeric
-/// values: Boolean as 0/1) and calls [`DomainObserver::observe`] with them in the same order.
+/// values: Boolean as 0/1) and calls [`DomainObserver::observe`] with them in the same order, and
+/// reads [`DomainObserver::final_variables`] once when the run is finished.
 pub trait DomainObserver {
     fn name(&self) -> &str;
     /// Variables to watch after every step.
     fn variables(&self) -> Vec<VarRef>;
     /// Called after every step with the end time of the step and the values of `variables()`.
     fn observe(&mut self, t: f64, values: &[f64]);
+    /// Variables of which only the value at the end of the run matters (latched results, counters):
+    /// read once, by [`crate::Simulation::finish`] before the instances terminate, instead of
+    /// after every step (each read is an FMI call per instance and type). Default: none.
+    fn final_variables(&self) -> Vec<VarRef> {
+        Vec::new()
+    }
+    /// Called once with the values of `final_variables()` after the last step taken.
+    fn observe_final(&mut self, _values: &[f64]) {}
     /// The report, at the end of the run.
     fn report(&self) -> DomainReport;
 }

@@ -421,6 +421,9 @@ impl<'a> Simulation<'a> {
             Phase::Finished => return Err(Error::usage("the simulation is already finished")),
             Phase::Failed => return Err(Error::usage("the simulation has failed")),
         }
+        for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
+            o.simulation_finishing(&mut self.x)?;
+        }
         self.x.clock.phase = Phase::Finished;
         self.x.terminate_all()?;
         for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {

@@ -77,11 +77,27 @@ enum MarginSource {
     None,
 }
 
+impl Role {
+    /// A value of which only the end of the run matters: the ground vehicle's latched verdict and
+    /// touchdown errors, and the retry counter (see [`LandingObserver::report`]). They are read
+    /// once at the end, not after every step ([`DomainObserver::final_variables`]).
+    fn is_final(self) -> bool {
+        matches!(
+            self,
+            Role::Landed | Role::Crashed | Role::TTd | Role::TdErr(_) | Role::Retries
+        )
+    }
+}
+
 /// The landing observer.
 #[derive(Debug, Clone)]
 pub struct LandingObserver {
     watch: Vec<(Role, VarRef)>,
+    /// The newest value of every watched variable (NaN before the first observation).
     last: Vec<f64>,
+    /// Indices into `watch` of the variables read after every step, and of those read at the end.
+    per_step: Vec<usize>,
+    at_end: Vec<usize>,
     steps: u64,
     pc_steps: [u64; 2],
     has_pc: [bool; 2],
@@ -139,9 +155,21 @@ impl LandingObserver {
                 MarginSource::None
             };
         }
+        Some(LandingObserver::new(watch, has_pc, margin_source))
+    }
+
+    fn new(
+        watch: Vec<(Role, VarRef)>,
+        has_pc: [bool; 2],
+        margin_source: [MarginSource; 2],
+    ) -> LandingObserver {
         let n = watch.len();
-        Some(LandingObserver {
+        let (at_end, per_step): (Vec<usize>, Vec<usize>) =
+            (0..n).partition(|&i| watch[i].0.is_final());
+        LandingObserver {
             last: vec![f64::NAN; n],
+            per_step,
+            at_end,
             steps: 0,
             pc_steps: [0; 2],
             has_pc,
@@ -149,7 +177,7 @@ impl LandingObserver {
             min_margin: [None; 2],
             was_on: [0, 1].map(|s| !watch.iter().any(|(r, _)| *r == Role::TdpaOn(s))),
             watch,
-        })
+        }
     }
 
     fn value(&self, role: Role) -> Option<f64> {
@@ -167,18 +195,32 @@ impl DomainObserver for LandingObserver {
     }
 
     fn variables(&self) -> Vec<VarRef> {
-        self.watch.iter().map(|(_, r)| *r).collect()
+        self.per_step.iter().map(|&i| self.watch[i].1).collect()
+    }
+
+    fn final_variables(&self) -> Vec<VarRef> {
+        self.at_end.iter().map(|&i| self.watch[i].1).collect()
+    }
+
+    fn observe_final(&mut self, values: &[f64]) {
+        // As before these values were read at the end: nothing when no step was taken.
+        if self.steps == 0 {
+            return;
+        }
+        for (&i, &v) in self.at_end.iter().zip(values) {
+            self.last[i] = v;
+        }
     }
 
     fn observe(&mut self, t: f64, values: &[f64]) {
         self.steps += 1;
-        self.last.copy_from_slice(values);
         let mut ein = [None; 2];
         let mut eout = [None; 2];
         let mut margin = [None; 2];
         let mut on = [true; 2];
-        for ((role, _), &v) in self.watch.iter().zip(values) {
-            match *role {
+        for (&i, &v) in self.per_step.iter().zip(values) {
+            self.last[i] = v;
+            match self.watch[i].0 {
                 Role::TdpaOn(s) => on[s] = v != 0.0,
                 Role::PcActive(s) if v != 0.0 => self.pc_steps[s] += 1,
                 Role::Margin(s) | Role::W(s) => margin[s] = Some(v),
@@ -307,16 +349,19 @@ mod tests {
             roles.contains(&Role::PcActive(0)),
             roles.contains(&Role::PcActive(1)),
         ];
-        LandingObserver {
-            last: vec![f64::NAN; watch.len()],
-            watch,
-            steps: 0,
-            pc_steps: [0; 2],
-            has_pc,
-            margin_source,
-            min_margin: [None; 2],
-            was_on: [true; 2],
-        }
+        let mut o = LandingObserver::new(watch, has_pc, margin_source);
+        o.was_on = [true; 2];
+        o
+    }
+
+    /// One step's values of every role in `watch` order, as the engine hands them over: the
+    /// per-step ones to `observe` and, as if this were the last step, the final ones to
+    /// `observe_final`.
+    fn feed(o: &mut LandingObserver, t: f64, all: &[f64]) {
+        let step: Vec<f64> = o.per_step.iter().map(|&i| all[i]).collect();
+        let end: Vec<f64> = o.at_end.iter().map(|&i| all[i]).collect();
+        o.observe(t, &step);
+        o.observe_final(&end);
     }
 
     #[test]
@@ -334,10 +379,14 @@ mod tests {
         ];
         let mut o = observer(&roles, [MarginSource::Direct, MarginSource::Difference]);
         // t, landed, t_td, dx_td, n_retry, pc_a, pc_g, margin_a, e_in_r_g, E_out_g
-        o.observe(0.1, &[0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 2.0, 5.0, 1.0]);
-        o.observe(0.2, &[0.0, -1.0, 0.0, 1.0, 1.0, 1.0, -0.5, 5.0, 6.0]);
-        o.observe(0.3, &[1.0, 0.25, 0.3, 1.0, 0.0, 0.0, 1.0, 9.0, 6.0]);
-        o.observe(0.4, &[1.0, 0.25, 0.3, 1.0, 0.0, 0.0, 1.0, 9.0, 6.0]);
+        feed(&mut o, 0.1, &[0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 2.0, 5.0, 1.0]);
+        feed(
+            &mut o,
+            0.2,
+            &[0.0, -1.0, 0.0, 1.0, 1.0, 1.0, -0.5, 5.0, 6.0],
+        );
+        feed(&mut o, 0.3, &[1.0, 0.25, 0.3, 1.0, 0.0, 0.0, 1.0, 9.0, 6.0]);
+        feed(&mut o, 0.4, &[1.0, 0.25, 0.3, 1.0, 0.0, 0.0, 1.0, 9.0, 6.0]);
         let r = o.report();
         assert_eq!(r.get("landed"), Some(&ReportValue::Bool(true)));
         assert_eq!(r.get("landing_time"), Some(&ReportValue::Real(0.25)));
@@ -363,14 +412,14 @@ mod tests {
             &[Role::Landed, Role::TTd, Role::TdErr(0)],
             [MarginSource::None; 2],
         );
-        o.observe(0.1, &[0.0, -1.0, 0.0]);
+        feed(&mut o, 0.1, &[0.0, -1.0, 0.0]);
         let r = o.report();
         assert_eq!(r.get("landed"), Some(&ReportValue::Bool(false)));
         assert_eq!(r.get("landing_time"), None);
         assert_eq!(r.get("touchdown_time"), None);
         assert_eq!(r.get("dx_td"), None);
         // A crash: touchdown time, no landing time.
-        o.observe(0.2, &[0.0, 0.2, 1.5]);
+        feed(&mut o, 0.2, &[0.0, 0.2, 1.5]);
         let r = o.report();
         assert_eq!(r.get("touchdown_time"), Some(&ReportValue::Real(0.2)));
         assert_eq!(r.get("dx_td"), Some(&ReportValue::Real(1.5)));
@@ -383,10 +432,10 @@ mod tests {
         let mut o = observer(&roles, [MarginSource::Direct, MarginSource::None]);
         o.was_on = [false, true];
         // t, tdpa_on_a, margin_a: off with a free-running deficit, the switch-on row, then on.
-        o.observe(0.1, &[0.0, -500.0]);
-        o.observe(0.2, &[1.0, -700.0]);
-        o.observe(0.3, &[1.0, -1e-12]);
-        o.observe(0.4, &[1.0, 0.5]);
+        feed(&mut o, 0.1, &[0.0, -500.0]);
+        feed(&mut o, 0.2, &[1.0, -700.0]);
+        feed(&mut o, 0.3, &[1.0, -1e-12]);
+        feed(&mut o, 0.4, &[1.0, 0.5]);
         let r = o.report();
         assert_eq!(r.get("min_margin_a"), Some(&ReportValue::Real(-1e-12)));
         assert_eq!(r.get("min_margin_time_a"), Some(&ReportValue::Real(0.3)));

@@ -43,6 +43,12 @@ pub trait Observer {
         Ok(())
     }
 
+    /// The run is being finished ([`crate::Simulation::finish`]): the instances are still as after
+    /// the last step taken, about to be terminated.
+    fn simulation_finishing(&mut self, _x: &mut Instances) -> Result<()> {
+        Ok(())
+    }
+
     /// The run is finished (the instances are terminated).
     fn simulation_finished(&mut self) -> Result<()> {
         Ok(())
@@ -239,12 +245,15 @@ impl Observer for StopConditions {
 pub struct Domain<'a> {
     inner: Box<dyn DomainObserver + 'a>,
     probe: Probe,
+    /// The variables read once at the end ([`DomainObserver::final_variables`]).
+    final_probe: Probe,
 }
 
 impl<'a> Domain<'a> {
     pub(crate) fn new(sys: &System, inner: Box<dyn DomainObserver + 'a>) -> Domain<'a> {
         Domain {
             probe: Probe::new(sys, &inner.variables()),
+            final_probe: Probe::new(sys, &inner.final_variables()),
             inner,
         }
     }
@@ -257,6 +266,14 @@ impl Observer for Domain<'_> {
         }
         self.inner.observe(t, &self.probe.values);
         Ok(Flow::Continue)
+    }
+
+    fn simulation_finishing(&mut self, x: &mut Instances) -> Result<()> {
+        if !self.final_probe.map.is_empty() {
+            x.read(&mut self.final_probe)?;
+        }
+        self.inner.observe_final(&self.final_probe.values);
+        Ok(())
     }
 
     fn contribute(&self, summary: &mut Summary) {
