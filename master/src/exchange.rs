@@ -174,6 +174,13 @@ struct Link {
     modifier: Option<usize>,
 }
 
+impl Link {
+    /// A Real copied unchanged.
+    fn is_plain(&self) -> bool {
+        self.ty == VarType::Real && self.linear.is_none() && self.modifier.is_none()
+    }
+}
+
 /// A manipulator's modification of a variable (each event replaces the previous one, as in
 /// libcosim's `override_variable` / `reset`).
 #[derive(Debug, Clone, PartialEq)]
@@ -205,6 +212,12 @@ pub(crate) struct Exchange {
     ins: Vec<Typed>,
     /// Links into each instance.
     in_links: Vec<Vec<usize>>,
+    /// Per instance, its links that copy a Real output unchanged (no linear transformation, no
+    /// modifier), as (source instance, source slot, destination slot): nearly every link of the
+    /// landing, copied in a tight loop without the general case's matches.
+    plain: Vec<Vec<(usize, usize, usize)>>,
+    /// Per instance, its other links (indices into `links`).
+    general: Vec<Vec<usize>>,
     links: Vec<Link>,
     modifiers: Vec<Modifier>,
 }
@@ -232,13 +245,43 @@ impl Exchange {
                 modifier: None,
             });
         }
-        Exchange {
+        let mut x = Exchange {
             outs,
             ins,
             in_links,
+            plain: Vec::new(),
+            general: Vec::new(),
             links,
             modifiers: Vec::new(),
-        }
+        };
+        x.classify();
+        x
+    }
+
+    /// Sort each instance's links into the plain copies and the others.
+    fn classify(&mut self) {
+        let links = &self.links;
+        self.plain = self
+            .in_links
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .map(|&li| &links[li])
+                    .filter(|l| l.is_plain())
+                    .map(|l| (l.src, l.src_slot, l.dst_slot))
+                    .collect()
+            })
+            .collect();
+        self.general = self
+            .in_links
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .copied()
+                    .filter(|&li| !links[li].is_plain())
+                    .collect()
+            })
+            .collect();
     }
 
     /// Give the connected input `target` a modifier slot; `None` when no connection drives it (then
@@ -248,6 +291,7 @@ impl Exchange {
         let k = self.modifiers.len();
         self.modifiers.push(Modifier::None);
         self.links[l].modifier = Some(k);
+        self.classify();
         Some(k)
     }
 
@@ -274,11 +318,24 @@ impl Exchange {
     /// Compute the inputs of `c` from the newest outputs (transformations and modifiers applied)
     /// into its input values, without an FMI call.
     pub(crate) fn compute_inputs(&mut self, c: usize) {
-        for &li in &self.in_links[c] {
-            let l = &self.links[li];
-            let src = &self.outs[l.src];
-            let dst = &mut self.ins[l.dst];
-            let m = l.modifier.map(|m| &self.modifiers[m]);
+        let Exchange {
+            outs,
+            ins,
+            plain,
+            general,
+            links,
+            modifiers,
+            ..
+        } = self;
+        let dst = &mut ins[c].real;
+        for &(s, src_slot, dst_slot) in &plain[c] {
+            dst[dst_slot] = outs[s].real[src_slot];
+        }
+        for &li in &general[c] {
+            let l = &links[li];
+            let src = &outs[l.src];
+            let dst = &mut ins[l.dst];
+            let m = l.modifier.map(|m| &modifiers[m]);
             match l.ty {
                 VarType::Real => {
                     let mut x = src.real[l.src_slot];
