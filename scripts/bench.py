@@ -73,12 +73,15 @@ def pinned(args, pin):
     return (["taskset", "-c", CORE] if pin else []) + [str(a) for a in args]
 
 
-def run_child(args, pin=False, cwd=ROOT, env=None):
-    """Run a command to its end; returns (returncode, stdout, stderr, max RSS of the child in MB)."""
+def run_child(args, pin=False, cwd=ROOT, env=None, cpu=None):
+    """Run a command to its end; returns (returncode, stdout, stderr, max RSS of the child in MB).
+    `cpu`, a list, receives the CPU time (user + system, s) of the child and its reaped children."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         p = subprocess.Popen(pinned(args, pin), cwd=cwd, stdout=out, stderr=err, env=env)
         _, status, usage = os.wait4(p.pid, 0)
         p.returncode = os.waitstatus_to_exitcode(status)
+        if cpu is not None:
+            cpu.append(usage.ru_utime + usage.ru_stime)
         out.seek(0)
         err.seek(0)
         # ru_maxrss is in kB on Linux. Through taskset the child is exec'd in place (same pid).
@@ -89,8 +92,8 @@ def master_run(system, stop, *extra, master=MASTER, pin=False):
     """One master run; returns its summary JSON (with "max_rss_mb")."""
     with tempfile.TemporaryDirectory(prefix="bench-") as d:
         js = pathlib.Path(d) / "summary.json"
-        args = [master, system, "--stop-time", stop, "--step-size", STEP, "--summary-json", js,
-                "--no-progress", *extra]
+        # No --no-progress: the baseline's master does not know it, and stderr is not a terminal.
+        args = [master, system, "--stop-time", stop, "--step-size", STEP, "--summary-json", js, *extra]
         rc, _, err, rss = run_child(args, pin=pin)
         if rc != 0:
             raise RuntimeError(f"{' '.join(map(str, args))} failed ({rc}): {err.strip()[-500:]}")
@@ -108,9 +111,15 @@ def best(n, fn, key):
 # ---- 1. master vs floor ------------------------------------------------------------------------
 
 def bench_floor(a):
-    plain, plain_runs = best(a.reps, lambda: master_run(SSP, a.stop_time, pin=True), key=lambda s: s["wall_time_s"])
-    prof, _ = best(a.reps, lambda: master_run(SSP, a.stop_time, "--profile", pin=True),
-                   key=lambda s: s["fmi_profile"]["floor_s"])
+    # The two kinds of run alternate, so that both see the same phases of the machine's other
+    # load, and there are three times as many as elsewhere: a run is short, and a preemption
+    # inside an FMI call lengthens the floor as much as one outside lengthens the master's time.
+    plain_runs, prof_runs = [], []
+    for _ in range(3 * a.reps):
+        plain_runs.append(master_run(SSP, a.stop_time, pin=True))
+        prof_runs.append(master_run(SSP, a.stop_time, "--profile", pin=True))
+    plain = min(plain_runs, key=lambda s: s["wall_time_s"])
+    prof = min(prof_runs, key=lambda s: s["fmi_profile"]["floor_s"])
     p = prof["fmi_profile"]
     floor = p["floor_s"]
     # Each timed call also measures one empty interval (two clock reads); without it the floor
@@ -120,7 +129,7 @@ def bench_floor(a):
     shares["get (connections)"] = p["get_total_s"] / floor
     shares["set (connections)"] = p["set_total_s"] / floor
     return {
-        "method": f"best of {a.reps}, taskset -c {CORE}; master = wall_time_s of an unprofiled run, "
+        "method": f"best of {3 * a.reps} each, alternating, taskset -c {CORE}; master = wall_time_s of an unprofiled run, "
                   "floor = fmi_profile.floor_s (doStep + connection get/set) of a --profile run",
         "stop_time_s": a.stop_time,
         "steps": plain["steps"],
@@ -270,18 +279,21 @@ def bench_sweep(a):
     res = {}
     with tempfile.TemporaryDirectory(prefix="bench-") as d:
         for jobs in (1, 2):
-            best_rate, walls = 0.0, []
+            best_rate, walls, cores = 0.0, [], []
             for k in range(a.sweep_reps):
                 out = pathlib.Path(d) / f"sweep-{jobs}-{k}.csv"
                 t0 = time.perf_counter()
-                rc, _, err, _ = run_child(sweep_cmd(out, a.sweep_grid, a.sweep_seeds, jobs, a.stop_time))
+                cpu = []
+                rc, _, err, _ = run_child(sweep_cmd(out, a.sweep_grid, a.sweep_seeds, jobs, a.stop_time), cpu=cpu)
                 wall = time.perf_counter() - t0
+                # CPU time over wall time: the cores the sweep got (other load takes the rest).
+                cores.append(cpu[0] / wall)
                 if rc != 0:
                     raise RuntimeError(f"sweep --jobs {jobs} failed ({rc}): {err.strip()[-500:]}")
                 n = rows_of(out)
                 walls.append(wall)
                 best_rate = max(best_rate, n / wall)
-            res[jobs] = {"runs": n, "walls_s": walls, "runs_per_s": best_rate}
+            res[jobs] = {"runs": n, "walls_s": walls, "runs_per_s": best_rate, "cores_used": cores}
     return {
         "method": f"best of {a.sweep_reps}; scripts/sweep.py --grid {a.sweep_grid} --seeds {a.sweep_seeds} "
                   f"--stop-time {a.stop_time} --jobs 1 / 2, runs per wall second of the whole command",
@@ -402,6 +414,18 @@ def bench_baseline(a):
 
 # ---- report -------------------------------------------------------------------------------------
 
+def cpu_pressure():
+    """The share of time in which some task waited for a CPU over the last 60 s (Linux PSI), %:
+    near 0 on an idle machine; or None where the kernel has no /proc/pressure."""
+    try:
+        for line in pathlib.Path("/proc/pressure/cpu").read_text().splitlines():
+            if line.startswith("some "):
+                return float(dict(kv.split("=") for kv in line.split()[1:])["avg60"])
+    except (OSError, KeyError, ValueError):
+        return None
+    return None
+
+
 def machine():
     model, cores = "?", os.cpu_count()
     try:
@@ -412,6 +436,7 @@ def machine():
     except OSError:
         pass
     return {"cpu": model, "cores": cores, "load_average_at_start": os.getloadavg(),
+            "cpu_pressure_avg60_at_start_pct": cpu_pressure(),
             "date_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime())}
 
 
@@ -423,40 +448,52 @@ def verdict(key, value):
     return f"{op} {bound:g}", "met" if ok else "NOT met"
 
 
+def done(sec):
+    """A section that ran (neither failed nor skipped)."""
+    return bool(sec) and "error" not in sec and "skipped" not in sec
+
+
 def print_table(report, file=sys.stdout):
     m = report["machine"]
     print(f"machine: {m['cpu']}, {m['cores']} cores, load average at start "
-          f"{', '.join(f'{x:.2f}' for x in m['load_average_at_start'])}", file=file)
+          f"{', '.join(f'{x:.2f}' for x in m['load_average_at_start'])}, at the end "
+          f"{', '.join(f'{x:.2f}' for x in report['load_average_at_end'])}; CPU pressure (some, avg60) "
+          f"{m['cpu_pressure_avg60_at_start_pct']}% / {report['cpu_pressure_avg60_at_end_pct']}%", file=file)
     print("| section | ratio | value | target | |", file=file)
     print("|---|---|---|---|---|", file=file)
     for name, sec in report["sections"].items():
         if "skipped" in sec:
             print(f"| {name} | skipped: {sec['skipped']} | | | |", file=file)
             continue
+        if "error" in sec:
+            print(f"| {name} | FAILED: {sec['error'][:200]} | | | |", file=file)
+            continue
         for k, v in sec["ratios"].items():
             target, ok = verdict(k, v)
             print(f"| {name} | {k} | {v:.3g} | {target} | {ok} |", file=file)
     s1 = report["sections"].get("1 master vs floor")
-    if s1:
+    if done(s1):
         print(f"\nmaster {s1['per_step_master_us']:.2f} us/step, floor {s1['per_step_floor_us']:.2f} us/step; "
               "floor shares: " + ", ".join(f"{k} {100 * v:.1f}%" for k, v in s1["floor_shares"].items()), file=file)
     s2 = report["sections"].get("2 libcosim")
-    if s2:
+    if done(s2):
         print("per step (us): " + ", ".join(f"{k} {v:.2f}" for k, v in s2["per_step_us"].items()), file=file)
     s3 = report["sections"].get("3 FMPy")
-    if s3:
+    if done(s3):
         print(f"real-time factor: ours {s3['master_rtf']:.0f}x, FMPy {s3['fmpy_rtf']:.1f}x "
               f"({s3['fmpy_stop_time_s']} s, setup {s3['fmpy_setup_s']:.2f} s subtracted)", file=file)
     s4 = report["sections"].get("4 sweep")
-    if s4:
-        print(f"sweep: {s4['jobs_1']['runs_per_s']:.2f} runs/s (--jobs 1), "
-              f"{s4['jobs_2']['runs_per_s']:.2f} runs/s (--jobs 2), {s4['jobs_1']['runs']} runs", file=file)
+    if done(s4):
+        c1, c2 = (max(s4[k]["cores_used"]) for k in ("jobs_1", "jobs_2"))
+        print(f"sweep: {s4['jobs_1']['runs_per_s']:.2f} runs/s (--jobs 1, {c1:.2f} cores busy), "
+              f"{s4['jobs_2']['runs_per_s']:.2f} runs/s (--jobs 2, {c2:.2f} cores busy), "
+              f"{s4['jobs_1']['runs']} runs", file=file)
     s5 = report["sections"].get("5 memory")
-    if s5:
+    if done(s5):
         rss = ", ".join(f"{v:.1f} MB at {k} rows" for k, v in s5["sweep_rss_at_rows"].items())
         print(f"memory: one landing {s5['landing_max_rss_mb']:.1f} MB max RSS; sweep driver {rss}", file=file)
     s6 = report["sections"].get("6 FMUs vs baseline")
-    if s6 and "skipped" not in s6:
+    if done(s6):
         print("per step (us), old -> new: " + ", ".join(
             f"{k} {v['old']:.2f} -> {v['new']:.2f}" for k, v in s6["per_step_us"].items())
             + f"; landing RTF {s6['landing_rtf']['old']:.0f}x -> {s6['landing_rtf']['new']:.0f}x", file=file)
@@ -490,15 +527,24 @@ def main(argv=None):
     report = {"machine": machine(), "quick": q, "sections": {}}
     secs = report["sections"]
     t0 = time.perf_counter()
-    secs["1 master vs floor"] = bench_floor(a)
     ours, _ = best(a.reps, lambda: master_run(SSP, a.stop_time), key=lambda s: s["wall_time_s"])
-    secs["2 libcosim"] = bench_libcosim(a, ours)
-    secs["3 FMPy"] = bench_fmpy(a, ours)
-    secs["4 sweep"] = bench_sweep(a)
-    secs["5 memory"] = bench_memory(a, ours)
-    secs["6 FMUs vs baseline"] = bench_baseline(a)
+    failed = []
+    # A section that fails is reported as such, and the others still run (the exit status is 1).
+    for name, fn in [("1 master vs floor", lambda: bench_floor(a)),
+                     ("2 libcosim", lambda: bench_libcosim(a, ours)),
+                     ("3 FMPy", lambda: bench_fmpy(a, ours)),
+                     ("4 sweep", lambda: bench_sweep(a)),
+                     ("5 memory", lambda: bench_memory(a, ours)),
+                     ("6 FMUs vs baseline", lambda: bench_baseline(a))]:
+        try:
+            secs[name] = fn()
+        except (RuntimeError, OSError, subprocess.CalledProcessError) as e:
+            secs[name] = {"error": str(e), "ratios": {}}
+            failed.append(name)
+            print(f"bench: section {name} failed: {e}", file=sys.stderr)
     report["elapsed_s"] = time.perf_counter() - t0
     report["load_average_at_end"] = os.getloadavg()
+    report["cpu_pressure_avg60_at_end_pct"] = cpu_pressure()
     report["ratios"] = {k: v for sec in secs.values() for k, v in sec.get("ratios", {}).items()}
     report["targets"] = {k: {"bound": b, "op": op, "met": verdict(k, report["ratios"][k])[1] == "met"}
                          for k, (b, op) in TARGETS.items() if k in report["ratios"]}
@@ -506,7 +552,7 @@ def main(argv=None):
     a.out.write_text(json.dumps(report, indent=2) + "\n")
     print_table(report)
     print(f"\n{report['elapsed_s']:.0f} s; wrote {a.out}")
-    return 0
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
