@@ -190,10 +190,24 @@ def one_worker_ssp(d):
 
 
 def libcosim_run(ssp, stop, pin=False):
-    rc, out, err, _ = run_child([PYTHON, "-c", LIBCOSIM_CHILD, ssp, stop], pin=pin)
+    """One libcosim run in a child process; also the most threads the child had (its main thread
+    and libcosim's workers), sampled from /proc while it runs."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        p = subprocess.Popen(pinned([PYTHON, "-c", LIBCOSIM_CHILD, ssp, stop], pin), cwd=ROOT, stdout=out, stderr=err)
+        threads = 0
+        while p.poll() is None:
+            try:
+                threads = max(threads, len(os.listdir(f"/proc/{p.pid}/task")))
+            except OSError:
+                pass
+            time.sleep(0.005)
+        out.seek(0)
+        err.seek(0)
+        rc, out, err = p.returncode, out.read().decode(), err.read().decode()
     if rc != 0:
         raise RuntimeError(f"libcosim run failed ({rc}): {err.strip()[-500:]}")
     r = json.loads(out.strip().splitlines()[-1])
+    r["threads"] = threads
     if r["end_ns"] != int(round(stop * 1e9)):
         raise RuntimeError(f"libcosim stopped at {r['end_ns']} ns")
     return r
@@ -214,6 +228,8 @@ def bench_libcosim(a, ours):
                   "initialization), no observer; ours: wall_time_s / steps of an unpinned run (best of N)",
         "stop_time_s": a.stop_time,
         "per_step_us": {"ours": 1e6 * ours_step, **{k: 1e6 * v for k, v in per.items()}},
+        # On a 2-core machine libcosim's default is one worker thread too: the threads show it.
+        "threads": {"1 worker": w1["threads"], "default workers": wd["threads"]},
         "ratios": {
             "libcosim_1worker_over_master": per["1 worker"] / ours_step,
             "libcosim_default_over_master": per["default workers"] / ours_step,
@@ -477,7 +493,9 @@ def print_table(report, file=sys.stdout):
               "floor shares: " + ", ".join(f"{k} {100 * v:.1f}%" for k, v in s1["floor_shares"].items()), file=file)
     s2 = report["sections"].get("2 libcosim")
     if done(s2):
-        print("per step (us): " + ", ".join(f"{k} {v:.2f}" for k, v in s2["per_step_us"].items()), file=file)
+        print("per step (us): " + ", ".join(f"{k} {v:.2f}" for k, v in s2["per_step_us"].items())
+              + "; libcosim threads (main + workers): " + ", ".join(f"{k} {v}" for k, v in s2["threads"].items()),
+              file=file)
     s3 = report["sections"].get("3 FMPy")
     if done(s3):
         print(f"real-time factor: ours {s3['master_rtf']:.0f}x, FMPy {s3['fmpy_rtf']:.1f}x "
