@@ -110,7 +110,7 @@ def best(n, fn, key):
 
 # ---- 1. master vs floor ------------------------------------------------------------------------
 
-def bench_floor(a):
+def bench_floor(a, ours):
     # The two kinds of run alternate, so that both see the same phases of the machine's other
     # load, and there are three times as many as elsewhere: a run is short, and a preemption
     # inside an FMI call lengthens the floor as much as one outside lengthens the master's time.
@@ -120,6 +120,9 @@ def bench_floor(a):
         prof_runs.append(master_run(SSP, a.stop_time, "--profile", pin=True))
     plain = min(plain_runs, key=lambda s: s["wall_time_s"])
     prof = min(prof_runs, key=lambda s: s["fmi_profile"]["floor_s"])
+    # Each unprofiled run over the floor of the profiled run next to it: less sensitive than the
+    # two bests to a phase of the other load that one kind of run happened to miss.
+    paired = sorted(u["wall_time_s"] / v["fmi_profile"]["floor_s"] for u, v in zip(plain_runs, prof_runs))
     p = prof["fmi_profile"]
     floor = p["floor_s"]
     # Each timed call also measures one empty interval (two clock reads); without it the floor
@@ -145,11 +148,14 @@ def bench_floor(a):
         "per_step_floor_us": 1e6 * floor / prof["steps"],
         "floor_shares": shares,
         "max_rss_mb": plain["max_rss_mb"],
+        # Pinned over unpinned time per step: well above 1 when something else runs on that core.
+        "pinned_over_unpinned": (plain["wall_time_s"] / plain["steps"]) / (ours["wall_time_s"] / ours["steps"]),
         "ratios": {
             "master_over_floor": plain["wall_time_s"] / floor,
             "master_over_floor_clock_corrected": plain["wall_time_s"] / floor_corrected,
             "master_over_floor_with_observer_reads": plain["wall_time_s"] / (floor + p["observer_get_total_s"]),
             "profiled_run_wall_over_its_floor": prof["wall_time_s"] / floor,
+            "master_over_floor_paired_median": paired[len(paired) // 2],
         },
     }
 
@@ -491,6 +497,9 @@ def print_table(report, file=sys.stdout):
     if done(s1):
         print(f"\nmaster {s1['per_step_master_us']:.2f} us/step, floor {s1['per_step_floor_us']:.2f} us/step; "
               "floor shares: " + ", ".join(f"{k} {100 * v:.1f}%" for k, v in s1["floor_shares"].items()), file=file)
+        if s1["pinned_over_unpinned"] > 1.3:
+            print(f"warning: the pinned runs took {s1['pinned_over_unpinned']:.2f}x the time per step of the "
+                  f"unpinned ones: core {CORE} was busy with other work, section 1 is unreliable", file=file)
     s2 = report["sections"].get("2 libcosim")
     if done(s2):
         print("per step (us): " + ", ".join(f"{k} {v:.2f}" for k, v in s2["per_step_us"].items())
@@ -548,7 +557,7 @@ def main(argv=None):
     ours, _ = best(a.reps, lambda: master_run(SSP, a.stop_time), key=lambda s: s["wall_time_s"])
     failed = []
     # A section that fails is reported as such, and the others still run (the exit status is 1).
-    for name, fn in [("1 master vs floor", lambda: bench_floor(a)),
+    for name, fn in [("1 master vs floor", lambda: bench_floor(a, ours)),
                      ("2 libcosim", lambda: bench_libcosim(a, ours)),
                      ("3 FMPy", lambda: bench_fmpy(a, ours)),
                      ("4 sweep", lambda: bench_sweep(a)),

@@ -20,7 +20,8 @@ import bench  # noqa: E402
 # Every section and the ratios it must report.
 EXPECTED = {
     "1 master vs floor": ["master_over_floor", "master_over_floor_clock_corrected",
-                          "master_over_floor_with_observer_reads", "profiled_run_wall_over_its_floor"],
+                          "master_over_floor_with_observer_reads", "profiled_run_wall_over_its_floor",
+                          "master_over_floor_paired_median"],
     "2 libcosim": ["libcosim_1worker_over_master", "libcosim_default_over_master",
                    "libcosim_default_one_core_over_master"],
     "3 FMPy": ["master_rtf_over_fmpy_rtf"],
