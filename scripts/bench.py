@@ -13,11 +13,14 @@ collects every ratio):
 1. master vs floor: the floor is the time inside the FMI calls of the steps (fmi2DoStep of every
    instance and the fmi2Get/Set of the connections), measured in the same process by the master's
    --profile; the ratio is the stepping loop's wall time of an unprofiled run (the summary's
-   wall_time_s) over the floor of a profiled run; both pinned to one core (taskset -c 1).
+   wall_time_s) over the floor of a profiled run; 3N runs of each kind, alternating, pinned to one
+   core (taskset -c 1). Also: the floor less the clock reads' own time, the paired median, the
+   floor with the observers' reads, and the ratio within one profiled run.
 2. libcosim (libcosimpy, the same .ssp, from_ssp_file with the SSD's osp:FixedStepAlgorithm
    baseStepSize 0.01) with one worker thread (a copy of the SSP whose annotation says
-   numWorkerThreads="1") and with its default worker count, per step after the first step (which
-   holds libcosim's initialization); no observer. Ratio libcosim / our master (unpinned, like them).
+   numWorkerThreads="1") and with its default worker count (also pinned to one core), per step
+   after the first step (which holds libcosim's initialization); no observer; the child's thread
+   count is sampled. Ratio libcosim / our master (unpinned, like them).
 3. FMPy simulate_ssp on the same .ssp (scripts/fmpy_landing.py's parameter set): a shorter stop
    time (10 s; --quick 1 s), so the real-time factors are compared; FMPy's stepping time is its
    run minus a run of one step (setup: unzip, load, instantiate).
