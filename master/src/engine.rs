@@ -98,6 +98,9 @@ impl<'a> Simulation<'a> {
         let (gs, order_source) = options::gauss_seidel_order(sys, &opts)?;
 
         let mut x = Instances::new(sys, grid);
+        if opts.profile {
+            x.enable_profile();
+        }
         let mut manipulators: Vec<Box<dyn Manipulator + 'a>> = Vec::new();
         if let Some(p) = &opts.input_file {
             manipulators.push(Box::new(InputTable::load(p, sys)?));
@@ -418,6 +421,9 @@ impl<'a> Simulation<'a> {
             Phase::Finished => return Err(Error::usage("the simulation is already finished")),
             Phase::Failed => return Err(Error::usage("the simulation has failed")),
         }
+        for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
+            o.simulation_finishing(&mut self.x)?;
+        }
         self.x.clock.phase = Phase::Finished;
         self.x.terminate_all()?;
         for o in observers(&mut self.stops, &mut self.domain, &mut self.recorder) {
@@ -461,6 +467,7 @@ impl<'a> Simulation<'a> {
             rows_written: 0,
             output_file: None,
             domain: Vec::new(),
+            fmi_profile: self.x.profile.as_deref().cloned(),
         };
         for m in &self.manipulators {
             m.contribute(&mut summary);
