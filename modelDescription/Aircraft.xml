@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{3b2c7052-a04b-8eff-ad72-53348a92fdae}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{14ab80dd-d581-823e-beaa-babbef88a5a0}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -326,7 +326,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="dt_internal" valueReference="85" description="Internal RK4 step; each communication step is split into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.00001" max="0.02" start="0.001"/>
+      <Real unit="s" min="0.00001" max="0.02" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="86" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1000000" max="1000000" start="0"/>
@@ -564,6 +564,9 @@
     </ScalarVariable>
     <ScalarVariable name="delta_r_max" valueReference="164" description="Rudder limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" max="1" start="0.5235987755982988"/>
+    </ScalarVariable>
+    <ScalarVariable name="dt_autopilot" valueReference="165" description="Period of the autopilot (TECS, lateral loops, flare): the law is sampled every whole number of internal sub-steps that covers it and its actuators are held in between; at or below the sub-step: every sub-step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.00001" max="0.1" start="0.005"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -5,8 +5,8 @@
 //!
 //! Cases: steady flight (default parameters); the same with a master that writes `V_k_des` and reads
 //! `T_cmd` and `dT_cmd_dV` every step (the TDPA's use); moderate turbulence; and, for comparison only,
-//! steady flight with `dt_internal = 1/600 s` (not the default: the largest internal step below 2 ms that
-//! still splits 5, 10 and 20 ms communication steps into identical sub-steps).
+//! steady flight with the 1 ms reference configuration (`dt_internal = 1 ms`, autopilot every internal
+//! step: the configuration the touchdown test compares the default with).
 
 use aircraft_fmu as fmi;
 use std::ffi::CString;
@@ -18,11 +18,13 @@ const REPS: usize = 7;
 
 struct Fmu(fmi2_export::ffi::Fmi2Component);
 
-/// Default internal step marker for [`Fmu::new`].
-const DEFAULT_DT: f64 = 0.0;
+/// Default internal step and autopilot period: no parameter written.
+const DEFAULT_DT: (f64, f64) = (0.0, 0.0);
+/// The 1 ms reference: `dt_internal = dt_autopilot = 1 ms`.
+const REFERENCE_DT: (f64, f64) = (0.001, 0.001);
 
 impl Fmu {
-    fn new(turbulence: i32, dt_internal: f64) -> Self {
+    fn new(turbulence: i32, dt: (f64, f64)) -> Self {
         let name = CString::new("bench").unwrap();
         let guid = CString::new(aircraft_fmu::__fmi2_meta().guid.clone()).unwrap();
         // SAFETY: valid C strings; NULL callbacks and resource location are allowed by the layer.
@@ -42,9 +44,13 @@ impl Fmu {
         // SAFETY: c is a live instance; arrays of length 1.
         unsafe {
             assert_eq!(fmi::fmi2SetInteger(c, &vr_turb, 1, &turbulence), 0);
-            if dt_internal != DEFAULT_DT {
-                let vr_dt = aircraft_fmu_vr("dt_internal");
-                assert_eq!(fmi::fmi2SetReal(c, &vr_dt, 1, &dt_internal), 0);
+            if dt != DEFAULT_DT {
+                let vr = [
+                    aircraft_fmu_vr("dt_internal"),
+                    aircraft_fmu_vr("dt_autopilot"),
+                ];
+                let v = [dt.0, dt.1];
+                assert_eq!(fmi::fmi2SetReal(c, vr.as_ptr(), 2, v.as_ptr()), 0);
             }
             assert_eq!(fmi::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
             assert_eq!(fmi::fmi2EnterInitializationMode(c), 0);
@@ -66,8 +72,8 @@ fn aircraft_fmu_vr(name: &str) -> u32 {
 }
 
 /// Run 60 s; returns wall time in ns.
-fn run(turbulence: i32, with_io: bool, dt_internal: f64) -> f64 {
-    let fmu = Fmu::new(turbulence, dt_internal);
+fn run(turbulence: i32, with_io: bool, dt: (f64, f64)) -> f64 {
+    let fmu = Fmu::new(turbulence, dt);
     let vr_in = [aircraft_fmu_vr("V_k_des")];
     let vr_out = [aircraft_fmu_vr("T_cmd"), aircraft_fmu_vr("dT_cmd_dV")];
     let mut out = [0.0f64; 2];
@@ -98,8 +104,9 @@ fn run(turbulence: i32, with_io: bool, dt_internal: f64) -> f64 {
 }
 
 fn main() {
+    let filter = std::env::args().skip(1).find(|a| !a.starts_with("--"));
     println!(
-        "Aircraft FMU: {STEPS} x fmi2DoStep(h = {H} s) = {} s of flight, dt_internal = 1 ms (10 RK4 sub-steps per step), {REPS} repetitions",
+        "Aircraft FMU: {STEPS} x fmi2DoStep(h = {H} s) = {} s of flight, default dt_internal and dt_autopilot unless stated, {REPS} repetitions",
         STEPS as f64 * H
     );
     for (label, turb, io, dti) in [
@@ -112,12 +119,22 @@ fn main() {
         ),
         ("moderate turbulence, doStep only", 2, false, DEFAULT_DT),
         (
-            "(comparison) steady flight, dt_internal = 1/600 s, doStep only",
+            "(comparison) steady flight, 1 ms reference, doStep only",
             0,
             false,
-            1.0 / 600.0,
+            REFERENCE_DT,
+        ),
+        (
+            "(comparison) steady flight, dt_internal = 2.5 ms, dt_autopilot = 5 ms",
+            0,
+            false,
+            (0.0025, 0.005),
         ),
     ] {
+        // `cargo bench -p aircraft-fmu -- WORD`: only the cases whose label contains WORD (for perf).
+        if filter.as_ref().is_some_and(|f| !label.contains(f.as_str())) {
+            continue;
+        }
         let _ = run(turb, io, dti); // warm-up
         let mut v: Vec<f64> = (0..REPS).map(|_| run(turb, io, dti)).collect();
         v.sort_by(f64::total_cmp);

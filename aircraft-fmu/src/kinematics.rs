@@ -87,14 +87,15 @@ pub fn euler_of(x: &State) -> (f64, f64, f64) {
     UnitQuaternion::new_unchecked(attitude(x)).euler_angles()
 }
 
-/// The yaw of [`euler_of`] alone, to the bit (the same `nalgebra` rotation and operations, without the
-/// roll's `atan2`): the heading output, read after every communication step.
+/// The yaw of [`euler_of`] from the rotation matrix alone: `psi = atan2(R_10, R_00)` (Beard & McLain
+/// eq. B.2 with the common factor `cos(theta) > 0` of `R_10 = cos(theta) sin(psi)` and `R_00 = cos(theta)
+/// cos(psi)` left in, which `atan2` ignores), one `atan2` of the fdlibm port instead of nalgebra's
+/// `asin`, `cos` and `atan2`: the heading output, read after every communication step.
 #[inline]
 pub fn yaw_of(x: &State) -> f64 {
-    let r = UnitQuaternion::new_unchecked(attitude(x)).to_rotation_matrix();
+    let r = rot_body_to_ned(&attitude(x));
     if r[(2, 0)].abs() < 1.0 {
-        let theta_cos = (-r[(2, 0)].asin()).cos();
-        (r[(1, 0)] / theta_cos).atan2(r[(0, 0)] / theta_cos)
+        crate::fastmath::atan2(r[(1, 0)], r[(0, 0)])
     } else {
         // Gimbal lock (and NaN): euler_of's yaw is zero there.
         0.0
@@ -231,7 +232,9 @@ mod tests {
             assert!((phi_ - phi).abs() < 1e-12);
             assert!((theta_ - theta).abs() < 1e-12);
             assert!((psi_ - psi).abs() < 1e-12);
-            assert_eq!(yaw_of(&x).to_bits(), psi_.to_bits());
+            assert!((yaw_of(&x) - psi).abs() < 1e-12);
+            // The same angle as nalgebra's Euler yaw, to rounding.
+            assert!((yaw_of(&x) - psi_).abs() < 4.0 * f64::EPSILON * psi.abs().max(1.0));
             let r = rot_body_to_ned(&attitude(&x));
             // Orthonormal, and the book's form equals nalgebra's rotation of the unit quaternion.
             assert!((r * r.transpose() - M3::identity()).norm() < 1e-14);

@@ -9,20 +9,22 @@
 //! axis, east = `y`, down = `-h`); course and heading from the runway axis towards `y`; SI units, angles
 //! in rad.
 //!
-//! ## One internal step (`dt_internal`, default 1 ms)
-//! 1. The control law is evaluated at the present state and inputs (cached from the end of the previous
+//! ## One internal step (`dt_internal`, default 5 ms)
+//! 1. At a tick of the autopilot (`dt_autopilot`, default 5 ms: every internal step by default) the
+//!    control law is evaluated at the present state and inputs (cached from the end of the previous
 //!    step unless an input was written or the step size changed): TECS thrust command and elevator,
-//!    course/roll loops, throttle from the inverse propeller model.
+//!    course/roll loops, throttle from the inverse propeller model. Its actuators are held until the
+//!    next tick (a sampled autopilot).
 //! 2. A new turbulence sample is drawn (held over the step).
 //! 3. RK4 advances the airframe with the actuators held; the gust is evaluated at the stage times. Hot
 //!    path (see [`dynamics`]): the held actuators are folded into the model once per step
 //!    ([`dynamics::Held`]), the stages take their flow angles and stall blend from short series about a
 //!    nearby reference flow state ([`dynamics::StageRef`], saved with the state), and the whole step is
 //!    inlined so the stage states stay in registers; the result equals the plain evaluation to rounding.
-//! 4. The controller states advance (integrators, filters) with the measurements of the step start
-//!    (the accelerations come from RK4's first stage).
-//! 5. The law is evaluated again at the new state: every output, including the effort model, describes
-//!    the present instant.
+//! 4. At a tick, the controller states advance (integrators, filters) over the autopilot period with
+//!    the measurements of the tick (the accelerations come from RK4's first stage).
+//! 5. At the end of each communication step the law is evaluated at the new state: every output,
+//!    including the effort model, describes the present instant (and is the next tick's law).
 //!
 //! ## Effort model of the energy port (`docs/tdpa-reduced-study.md`, finding 3)
 //! `T_cmd` is the thrust that TECS commands at the present state for the currently held `V_k_des`, and
@@ -73,6 +75,11 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Params {
     pub dt_internal: f64,
+    /// Period of the autopilot (TECS, lateral loops, flare), s: the control law is sampled every
+    /// `ceil(dt_autopilot / sub-step)` internal sub-steps and its actuators are held in between
+    /// (flight stacks run TECS at 50-100 Hz; PX4 runs its fixed-wing position control at 50 Hz).
+    /// A value at or below the sub-step samples it every internal step.
+    pub dt_autopilot: f64,
     pub x0: f64,
     pub y0: f64,
     pub h0: f64,
@@ -106,7 +113,16 @@ pub struct Params {
 impl Default for Params {
     fn default() -> Self {
         Params {
-            dt_internal: 0.001,
+            // 5 ms: the longest step that divides the 5, 10 and 20 ms communication steps into
+            // equal sub-steps. RK4 there is far inside its stability and accuracy limits (the fastest
+            // closed-loop modes are a few tens of rad/s, |lambda dt| < 0.2 against RK4's 2.78); the
+            // default landing touches down within 1 ms and 0.1 mm of the 1 ms reference
+            // (tests/tests/internal_step.rs).
+            dt_internal: 0.005,
+            // 200 Hz, a tick at every internal step and at every communication point of 5, 10 and 20
+            // ms steps, so that the effort model (T_cmd, dT_cmd_dV) predicts the thrust of the next
+            // step exactly.
+            dt_autopilot: 0.005,
             x0: 0.0,
             y0: 0.0,
             h0: 15.0,
@@ -222,6 +238,17 @@ pub struct Aircraft {
     law: Law,
     law_dt: f64,
     law_stale: bool,
+    /// `law` was evaluated at the present state (no internal step since).
+    law_now: bool,
+    /// The autopilot's sample and hold: the actuators of the last tick, its thrust and lateral force
+    /// commands, the airspeed and height it measured (the turbulence filter's scales use them over
+    /// the hold), the time since the tick and the length of the hold, s.
+    act_held: Actuators,
+    t_cmd_held: f64,
+    f_lat_held: f64,
+    va_h_held: (f64, f64),
+    ap_phase: f64,
+    ap_period: f64,
     /// The effort line of the present law, computed on the first read after the law changed (the layer
     /// reads every output after each communication step; the internal steps never need it).
     #[serde(skip)]
@@ -433,7 +460,14 @@ impl Aircraft {
         law.r = x[ix::R];
         self.law_dt = dt;
         self.law_stale = false;
+        self.law_now = true;
         self.line_cache.set(None);
+    }
+
+    /// The autopilot's hold for sub-steps of `dt`: the whole number of sub-steps that covers
+    /// `dt_autopilot` (at least one), s.
+    fn autopilot_period(&self, dt: f64) -> f64 {
+        ((self.p.dt_autopilot / dt) * (1.0 - 1e-12)).ceil().max(1.0) * dt
     }
 
     /// One step on the platform after the touchdown: the aircraft moves with the car (its position in
@@ -481,6 +515,7 @@ impl Aircraft {
         self.ge = ground_effect::GroundEffect::FREE_AIR;
         self.line_cache.set(None);
         self.law_stale = false;
+        self.law_now = true;
         self.inputs_written = false;
         self.t = t + dt;
         StepOutcome::Continue
@@ -664,7 +699,8 @@ impl Model for Aircraft {
             ..Default::default()
         };
         self.lat = Lateral::new(p.lat.clone(), lat0, self.af.mass, self.af.g);
-        let dt = p.dt_internal;
+        // The first tick's hold for sub-steps of dt_internal (the communication step is not known yet).
+        let dt = self.autopilot_period(p.dt_internal);
         let hc0 = HeightCmd {
             h_des: p.h0,
             ..Default::default()
@@ -701,6 +737,9 @@ impl Model for Aircraft {
         self.t_cmd_applied = self.law.tecs.t_cmd;
         self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
         self.inputs_written = true;
+        // The first internal step is a tick.
+        self.ap_period = dt;
+        self.ap_phase = dt;
         self.initialized = true;
         Ok(())
     }
@@ -733,19 +772,31 @@ impl Model for Aircraft {
         if self.u.captured || self.carried.is_some() {
             return Ok(self.step_carried(t, dt));
         }
-        if self.law_stale || dt != self.law_dt {
-            self.refresh_law(dt);
+        // A tick of the autopilot when its hold has run out (a relative tolerance against the rounding
+        // of the sub-step sum): the law at the present state and inputs, its actuators held.
+        let tick = self.ap_phase >= self.ap_period - 1e-6 * dt;
+        if tick {
+            let period = self.autopilot_period(dt);
+            if self.law_stale || !self.law_now || period != self.law_dt {
+                self.refresh_law(period);
+            }
+            let law = &self.law;
+            self.act_held = law.act;
+            self.t_cmd_held = law.tecs.t_cmd;
+            self.f_lat_held = law.lat.f_lat_cmd;
+            self.va_h_held = (law.meas.v_a, law.meas.h);
+            self.ap_phase = 0.0;
+            self.ap_period = period;
         }
         if self.inputs_written {
-            self.t_cmd_applied = self.law.tecs.t_cmd;
-            self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
+            self.t_cmd_applied = self.t_cmd_held;
+            self.f_lat_cmd_applied = self.f_lat_held;
             self.inputs_written = false;
         }
-        // The law is borrowed, not copied, while the state and the controller states advance.
-        let law = &self.law;
-        // New turbulence sample for this step (zero-order hold over the RK4 stages).
+        // New turbulence sample for this step (zero-order hold over the RK4 stages); its scales use
+        // the airspeed and height of the tick.
         let turb = if self.dryden.intensity > 0 {
-            self.dryden.step(dt, law.meas.v_a, law.meas.h)
+            self.dryden.step(dt, self.va_h_held.0, self.va_h_held.1)
         } else {
             V3::zeros()
         };
@@ -759,7 +810,7 @@ impl Model for Aircraft {
         } else {
             ground_effect::GroundEffect::FREE_AIR
         };
-        let held = Held::with_ground_effect(&self.aero, prop, &law.act, &self.ge);
+        let held = Held::with_ground_effect(&self.aero, prop, &self.act_held, &self.ge);
         // Wind (steady + gust) at the stage times t, t + dt/2 (twice), t + dt; None in still air.
         // Steady wind plus the car's flow field (held over the step, like its input).
         let wc = self.u.wind_car;
@@ -780,15 +831,24 @@ impl Model for Aircraft {
             turb_rates,
         };
         let a = stages.integrate(t, &mut self.x, dt, &mut self.flow_ref);
+        self.law_now = false;
 
-        let m = &law.meas;
-        let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
-        let ste_dot_raw = m.g * m.h_dot + m.v_k * v_dot_raw;
-        self.tecs.s.h_ddot = -a[2];
-        self.tecs.update(&law.tecs, m, v_dot_raw, ste_dot_raw, dt);
-        // The yaw rate at the step start is the law's (the law was evaluated at that state).
-        self.lat.update(&law.lat, law.phi, law.r, dt);
+        if tick {
+            // The controller states advance over the hold (forward Euler, as a sampled autopilot
+            // does) with the measurements of the tick (accelerations from RK4's first stage).
+            let law = &self.law;
+            let period = self.ap_period;
+            let m = &law.meas;
+            let v_dot_raw = (law.v_ned[0] * a[0] + law.v_ned[1] * a[1]) / m.v_k.max(0.1);
+            let ste_dot_raw = m.g * m.h_dot + m.v_k * v_dot_raw;
+            self.tecs.s.h_ddot = -a[2];
+            self.tecs
+                .update(&law.tecs, m, v_dot_raw, ste_dot_raw, period);
+            // The yaw rate at the step start is the law's (the law was evaluated at that state).
+            self.lat.update(&law.lat, law.phi, law.r, period);
+        }
         self.t = t + dt;
+        self.ap_phase += dt;
 
         if let Some(i) = self.x.iter().position(|v| !v.is_finite()) {
             return Err(ModelError::new(format!(
@@ -796,9 +856,10 @@ impl Model for Aircraft {
                 self.t
             )));
         }
-        self.refresh_law(dt);
         let h = -self.x[ix::PD];
         if h < self.p.h_crash {
+            // The outputs describe the end state.
+            self.refresh_law(self.ap_period);
             return Ok(StepOutcome::Terminate(format!(
                 "aircraft hit the ground at t = {:.3} s: h = {:.2} m below h_crash = {} m (x = {:.1} m, y = {:.1} m, V_k = {:.1} m/s)",
                 self.t,
@@ -810,6 +871,14 @@ impl Model for Aircraft {
             )));
         }
         Ok(StepOutcome::Continue)
+    }
+
+    fn end_step(&mut self, _t: f64) {
+        // Every output describes the present instant: the law at the state reached. At a tick (the
+        // usual case: communication points on the autopilot's grid) the next step applies it as is.
+        if self.initialized && !self.law_now && self.carried.is_none() {
+            self.refresh_law(self.ap_period);
+        }
     }
 
     fn calculate(&mut self, _t: f64) {

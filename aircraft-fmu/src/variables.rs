@@ -666,4 +666,14 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     );
     // ---------------------------------------------------------------- parameters: lateral
     lateral::declare(t);
+    // Declared last so that the value references of the variables before it stay as they were.
+    t.parameter(
+        "dt_autopilot",
+        "Period of the autopilot (TECS, lateral loops, flare): the law is sampled every whole number \
+        of internal sub-steps that covers it and its actuators are held in between; at or below the \
+        sub-step: every sub-step",
+        fmi2_export::field!(p.dt_autopilot),
+    )
+    .unit("s")
+    .range(1e-5, 0.1);
 }

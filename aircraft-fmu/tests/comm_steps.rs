@@ -1,6 +1,7 @@
-//! Results at communication steps of 5, 10 and 20 ms agree: the internal step (`dt_internal` = 1 ms)
-//! does the integration, so the three runs take the same 1 ms sub-steps and differ only by rounding of
-//! the sub-step size and of the time grid. Stated tolerance: 1e-6 in every compared output (m, m/s, rad,
+//! Results at communication steps of 5, 10 and 20 ms agree: the internal step (`dt_internal`, default
+//! 5 ms) does the integration and the autopilot ticks on its own grid (`dt_autopilot`, default 5 ms), so
+//! the three runs take the same sub-steps and ticks and differ only by rounding of the sub-step size and
+//! of the time grid. Stated tolerance: 1e-6 in every compared output (m, m/s, rad,
 //! N), over 30 s of manoeuvring flight (speed, height and course steps), with and without turbulence.
 
 mod common;

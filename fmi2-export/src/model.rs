@@ -84,6 +84,11 @@ pub trait Model:
     /// Advance from `t` to `t + dt` with the inputs held constant.
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError>;
 
+    /// Called once after the sub-steps of a communication step that all continued, at its end time
+    /// `t`, before the outputs are read (a model that samples its outputs less often than it steps
+    /// brings them to the present instant here). Default: nothing to do.
+    fn end_step(&mut self, _t: f64) {}
+
     /// The invariants of an initialized model that the variable table cannot state (relations of
     /// parameters, internal states), checked when a serialized state is restored. The layer has
     /// already checked every table value (finite, in range). Default: none.

@@ -204,6 +204,7 @@ impl<M: Model> Instance<M> {
                 }
             }
         }
+        self.model.end_step(t0 + h);
         self.time = t0 + h;
         self.dirty = false;
         if let Some(bad) = self.first_non_finite_output() {
