@@ -322,7 +322,8 @@ impl Model for Channel {
     }
 
     fn check_state(&self) -> Result<(), String> {
-        self.validate().map_err(|e| e.to_string())
+        self.validate().map_err(|e| e.to_string())?;
+        self.link.in_flight.check()
     }
 
     /// The packets sent in a step of `h` (one per send period), each a send and a receive.

@@ -95,7 +95,7 @@ impl Link {
             rng_jitter: Rng::new(base | 1),
             rng_loss: Rng::new(base | 2),
             loss: LossProcess::new(cfg.loss),
-            in_flight: InFlight::with_capacity(capacity),
+            in_flight: InFlight::new(capacity, cfg.t0, cfg.send_period),
             held: None,
             last_arrival: None,
             counters: Counters::default(),
