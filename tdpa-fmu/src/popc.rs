@@ -341,6 +341,108 @@ fn largest_feasible(p: impl Fn(f64) -> f64, target: f64) -> (f64, bool) {
     (lo, true)
 }
 
+/// The λ of [`largest_feasible`] in closed form on the scalar port, where the path stays on the
+/// unclamped effort line (`docs/tdpa-reduced-study.md` finding 3: the quadratic in λ). None where the
+/// closed form does not apply (2-D port, a clamp reached in the bracket, a crossing where the output
+/// power is negative, more than one crossing possible in the bracket); the caller then solves
+/// iteratively.
+///
+/// Along the path V(λ) = e + λ Δ (Δ = V̂ - e) the flow is y(λ) = y_0 + λ Δ (y_0 = e - v_land) and the
+/// effort on the line F(λ) = F_0 + λ b Δ (F_0 = f + b (e - V_held)), so P(λ) = F(λ) y(λ) is the
+/// quadratic A λ² + B λ + C with A = b Δ², B = b Δ y_0 + Δ F_0, C = F_0 y_0. Where P >= 0 and y keeps
+/// the sign s of y(1), the pessimistic power is (1 + σ) P + e_f s y, a quadratic g(λ) + target; its
+/// largest root λ* < 1 is the crossing nearest the unmodified command, and the one the bracketed
+/// solver finds, when the pessimistic power increases over the solver's bracket (below). The
+/// root is taken with the cancellation-free form of the quadratic formula (Press et al., Numerical
+/// Recipes, 3rd ed., eq. 5.6.4) and then lowered by ulps until `p(λ) <= target` holds as evaluated, the
+/// invariant of the iterative solver.
+fn closed_form_scalar(
+    model: &EffortModel,
+    path: &Path,
+    v_land: f64,
+    sigma: f64,
+    f_err: f64,
+    target: f64,
+    p: impl Fn(f64) -> f64,
+) -> Option<f64> {
+    let Path::Speed { end: e, v_hat, .. } = *path else {
+        return None;
+    };
+    let b = model.df_dv;
+    let line = |v: f64| model.f + b * (v - model.v_held);
+    let on_line = |v: f64| {
+        let f = line(v);
+        f > model.f_min && f < model.f_max
+    };
+    let usable = b > 0.0 && on_line(v_hat);
+    if !usable {
+        return None;
+    }
+    let d = v_hat - e;
+    let y0 = e - v_land;
+    let f0 = line(e);
+    let s = if v_hat - v_land >= 0.0 { 1.0 } else { -1.0 };
+    let (a_, b_, c_) = (b * d * d, b * d * y0 + d * f0, f0 * y0);
+    let k = 1.0 + sigma;
+    let (a2, a1, a0) = (
+        k * a_,
+        k * b_ + f_err * s * d,
+        k * c_ + f_err * s * y0 - target,
+    );
+    let disc = a1 * a1 - 4.0 * a2 * a0;
+    // g(1) <= 0: the unmodified command fits (the trigger allows for eps); the solver says so exactly.
+    let real_roots = a2 > 0.0 && disc >= 0.0 && a2 + a1 + a0 > 0.0;
+    if !real_roots {
+        return None;
+    }
+    let q = -0.5 * (a1 + a1.signum() * disc.sqrt());
+    let (r1, r2) = (q / a2, if q != 0.0 { a0 / q } else { f64::NAN });
+    let mut lambda = match (r1 < 1.0, r2 < 1.0) {
+        (true, true) => r1.max(r2),
+        (true, false) => r1,
+        (false, true) => r2,
+        (false, false) => return None,
+    };
+    if !(0.0..1.0).contains(&lambda) {
+        return None;
+    }
+    // The scan sample of `largest_feasible` just below λ* (its bracket's lower end). On [lo, 1] the
+    // line is unclamped, P increases (its vertex at or below lo) and s y does not decrease and stays
+    // >= 0, so the pessimistic power increases (P + σ|P| increases with P for σ < 1): λ* is the only
+    // crossing in the bracket, the one the bracketed solver converges to.
+    let lo = if lambda >= 1.0 / SCAN as f64 {
+        (lambda * SCAN as f64).floor() / SCAN as f64
+    } else {
+        let j = (-(lambda * SCAN as f64).log2()).ceil();
+        let sampled = j <= 40.0;
+        if !sampled {
+            return None;
+        }
+        (0.5f64).powi(j as i32) / SCAN as f64
+    };
+    let vertex = -b_ / (2.0 * a_);
+    let pl = (a_ * lambda + b_) * lambda + c_;
+    let sigma_ok = sigma < 1.0;
+    if !sigma_ok
+        || !on_line(e + lo * d)
+        || vertex > lo
+        || pl < 0.0
+        || s * (y0 + lo * d) < 0.0
+        || (f_err > 0.0 && s * d < 0.0)
+        || p(lo) > target
+    {
+        return None;
+    }
+    // The inequality as evaluated: a rounding-level excess costs a few ulps of λ.
+    for _ in 0..8 {
+        if p(lambda) <= target {
+            return Some(lambda);
+        }
+        lambda -= 2.0 * f64::EPSILON * lambda.max(f64::MIN_POSITIVE);
+    }
+    None
+}
+
 /// Everything one PO/PC step needs besides the accounts.
 #[derive(Debug, Clone, Copy)]
 pub struct PcInput<'a> {
@@ -413,7 +515,18 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
             let (v, c) = path.at(l);
             pess(v, c)
         };
-        let (mut lambda, mut met) = largest_feasible(|l| power(&path, l), target);
+        // The scalar port's quadratic in closed form where it applies; the bracketed solver elsewhere.
+        let closed = (kind == PortKind::Scalar)
+            .then(|| {
+                closed_form_scalar(model, &path, v_land, settings.safety, f_err, target, |l| {
+                    power(&path, l)
+                })
+            })
+            .flatten();
+        let (mut lambda, mut met) = match closed {
+            Some(l) => (l, true),
+            None => largest_feasible(|l| power(&path, l), target),
+        };
         if !met {
             // The admittance path's end point has zero effort only up to rounding; the flow-scaling
             // path ends at exactly zero flow (zero power), so it always meets a target >= 0.
@@ -805,6 +918,74 @@ mod solver_tests {
             }
         }
         lo
+    }
+
+    #[test]
+    fn closed_form_equals_the_bracketed_solver_on_the_unclamped_line() {
+        // Random scalar-port cases with effort bounds, the safety term and a measured effort error, on
+        // both paths: where the closed form applies it meets the target as evaluated and agrees with
+        // the bracketed solver to rounding. It applies in a good share of these cases (37 %; the random
+        // bounds put a clamp on many paths, and the 2-D-like sign cases fall back).
+        let mut r = Rng::new(11);
+        let u = |r: &mut Rng, a: f64, b: f64| a + (b - a) * r.uniform();
+        let (mut n, mut closed, mut worst) = (0, 0, 0.0f64);
+        for _ in 0..50_000 {
+            let f = u(&mut r, -60.0, 60.0);
+            let m = EffortModel {
+                f,
+                f_min: f - u(&mut r, 0.0, 200.0),
+                f_max: f + u(&mut r, 0.0, 200.0),
+                df_dv: u(&mut r, 0.0, 20.0),
+                v_held: u(&mut r, 15.0, 25.0),
+                ..Default::default()
+            };
+            let s = PcSettings {
+                safety: if r.uniform() < 0.5 {
+                    0.0
+                } else {
+                    u(&mut r, 0.0, 0.3)
+                },
+                ..Default::default()
+            };
+            let f_err = if r.uniform() < 0.5 {
+                0.0
+            } else {
+                u(&mut r, 0.0, 5.0)
+            };
+            let (vh, v_land) = (u(&mut r, 10.0, 30.0), u(&mut r, 14.0, 22.0));
+            let path = if r.uniform() < 0.8 {
+                choose_path(PortKind::Scalar, &m, vh, 0.0, v_land, &s)
+            } else {
+                scaling_path(PortKind::Scalar, vh, 0.0, v_land)
+            };
+            let p = |l: f64| {
+                let (v, c) = path.at(l);
+                let fl = flow_out(PortKind::Scalar, v, c, v_land);
+                power_pessimistic(PortKind::Scalar, &m, v, c, v_land, s.safety)
+                    + f_err * fl[0].abs()
+            };
+            let target = if r.uniform() < 0.5 {
+                0.0
+            } else {
+                u(&mut r, 0.0, 1.0) * p(1.0).max(0.0)
+            };
+            if p(1.0) <= target {
+                continue;
+            }
+            n += 1;
+            let Some(lc) = closed_form_scalar(&m, &path, v_land, s.safety, f_err, target, p) else {
+                continue;
+            };
+            closed += 1;
+            let (li, met) = largest_feasible(p, target);
+            assert!(met && p(lc) <= target, "closed form infeasible: {lc}");
+            worst = worst.max((lc - li).abs());
+        }
+        eprintln!(
+            "{n} cases, closed form in {closed}, largest |λ_closed - λ_bracketed| = {worst:e}"
+        );
+        assert!(closed * 4 > n, "closed form applied in {closed} of {n}");
+        assert!(worst < 1e-12, "{worst}");
     }
 
     #[test]
