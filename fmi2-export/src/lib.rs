@@ -40,8 +40,8 @@ pub use state_machine::{Function, LEGAL_STATES, State, States};
 
 /// The most work one `fmi2DoStep` may take: internal sub-steps plus model events
 /// ([`Model::events_in_step`]). A step that needs more is refused with `fmi2Error` and a log line
-/// before anything changes. At the 1 ms internal step of the aircraft and the ground vehicle it is a
-/// communication step of 1000 s, a few seconds of computing.
+/// before anything changes. At the 1 ms internal step of the ground vehicle it is a communication step
+/// of 1000 s (5000 s at the aircraft's 5 ms), a few seconds of computing.
 pub const MAX_STEP_WORK: f64 = 1e6;
 
 /// `f64::clamp` without its panic, for the control laws of the models: the same value whenever
