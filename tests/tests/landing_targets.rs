@@ -355,13 +355,15 @@ fn at_0_9_s_the_pc_acts_permanently() {
 
 /// Light turbulence (`fig9.ssv`, the touchdown study's cell): with the PO/PC the aircraft reaches the
 /// platform at every delay with at most one retry and never crashes, and stays passive; at 0.9 s it
-/// lands in 30-70 s with the PC acting on more than 30 % of the steps (R6). Not met with
-/// the fidelity defaults: at 0.3 s (seed 1) the touchdown sinks at 1.27 m/s, a crash (also 1.18 m/s with
+/// lands in 30-70 s with the PC acting on more than 30 % of the steps (R6). Met with the aircraft's 5
+/// ms internal step (PC duty 57 % at 0.9 s), whose Dryden samples (one per internal step) are another
+/// realisation of seed 1 than the 1 ms step's, with which the duty stayed below 30 %: kept ignored
+/// while the verdict depends on the realisation. Earlier, with the fidelity defaults: at 0.3 s (seed 1) the touchdown sinks at 1.27 m/s, a crash (also 1.18 m/s with
 /// a 1 m/s descent ramp; with 0.75 m/s the 0.6 s run sinks at 1.26 m/s): without flare control the
 /// sink near the platform is the gusts' (README). Passivity in turbulence is asserted by
 /// `passivity_holds_in_the_turbulence_seeds_where_thrust_limits_act`.
 #[test]
-#[ignore = "R6 not met (the reach, crash, retry and passivity parts are): aircraft PC duty at 0.9 s in light turbulence (seed 1) below 30 % with the initial storage (README)"]
+#[ignore = "R6 depends on the turbulence realisation: met with the 5 ms internal step's (PC duty 57 % at 0.9 s, seed 1), not with the 1 ms step's (below 30 % with the initial storage; README)"]
 fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
     let runs = sweep(true);
     let tab = table(runs);
@@ -387,10 +389,12 @@ fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
 }
 
 /// R4 in full: every touchdown within the landing limits, in light turbulence (`fig9.ssv`, seed 1).
-/// Not met: with the flare loop the touchdown sink is the gusts' at the loop's bandwidth (std about
-/// 0.2 m/s near the surface); at 0.1 s this seed touches down at 0.590 m/s (README, "Touchdown").
+/// With the flare loop the touchdown sink is the gusts' at the loop's bandwidth (std about 0.2 m/s near
+/// the surface), so the verdict depends on the realisation: met with the aircraft's 5 ms internal step
+/// (largest sink 0.454 m/s, at 0.1 s), not with the 1 ms step's realisation of the same seed (0.590
+/// m/s at 0.1 s; README, "Touchdown").
 #[test]
-#[ignore = "R4 in light turbulence, seed 1: every delay but 0.1 s lands within the limits; at 0.1 s the touchdown sinks at 0.590 m/s (limit 0.5; README, Touchdown)"]
+#[ignore = "R4 in light turbulence, seed 1, depends on the realisation: met with the 5 ms internal step's (largest sink 0.454 m/s), not with the 1 ms step's (0.590 m/s at 0.1 s, limit 0.5; README, Touchdown)"]
 fn tdpa_on_sweep_lands_within_the_limits_at_every_delay() {
     let runs = sweep(true);
     let tab = table(runs);
@@ -561,11 +565,11 @@ fn fig11_report(runs: &[Run]) -> String {
 /// (successive peaks of |y_rel| after 12 s increase, the last at least 1.5 times the first); after the
 /// switch-on each 15 s window's peak |y_rel| is at most 0.7 times the previous window's until it is
 /// below 0.3 m, and over [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Not met (README): the
-/// peaks before 30 s are 1.98, 4.07, 10.02, 8.88, 2.92, 10.51 m (not monotone: the saturated lateral
-/// command bounds the cycle), the switch-on leaves 8.4 m in [30, 45) s and a residual cycle of
+/// peaks before 30 s are 1.98, 4.06, 9.98, 8.89, 2.91, 10.48 m (not monotone: the saturated lateral
+/// command bounds the cycle), the switch-on leaves 8.3 m in [30, 45) s and a residual cycle of
 /// 0.57 m (x) / 0.85 m (y) over [75, 90) s.
 #[test]
-#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.98, 4.07, 10.02, 8.88, 2.92, 10.51 m), residual 0.57 / 0.85 m over [75, 90) s after the switch-on (README)"]
+#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.98, 4.06, 9.98, 8.89, 2.91, 10.48 m), residual 0.57 / 0.85 m over [75, 90) s after the switch-on (README)"]
 fn fig11_grows_then_converges_after_switch_on() {
     let runs = fig11_runs();
     let rep = fig11_report(runs);
@@ -635,10 +639,11 @@ fn turbulent_cell(seeds: std::ops::RangeInclusive<i64>) -> Vec<Run> {
 
 /// Touchdown target 1: light turbulence (`fig9.ssv`), TDPA on, 9 delays x seeds 1-5: at least 43 of
 /// the 45 runs succeed (the flare's climb-rate loop, the touchdown commit rule, ground effect). Not
-/// met: 42 of 45; at 0.1 s (seed 1) and 0.9 s (seed 3) the touchdown sinks at 0.59 and 0.60 m/s, at
-/// 0.9 s (seed 2) it touches down after a retry outside the position/speed window (README, Touchdown).
+/// met: 40 of 45 with the aircraft's 5 ms internal step (42 of 45 with the 1 ms step's realisation of
+/// the same seeds); seed 2 touches down at 0.57 m/s at 0.1-0.4 s, seed 5 at 0.565 m/s after a retry at
+/// 0.8 s (README, Touchdown).
 #[test]
-#[ignore = "not met: 42 of 45 succeed (sinks 0.59 / 0.60 m/s at 0.1 s seed 1 and 0.9 s seed 3; 0.9 s seed 2 outside the window after a retry); README, Touchdown"]
+#[ignore = "not met: 40 of 45 succeed (sinks 0.57 m/s at 0.1-0.4 s seed 2, 0.565 m/s at 0.8 s seed 5 after a retry; 42 of 45 with the 1 ms internal step's realisation); README, Touchdown"]
 fn light_turbulence_at_least_43_of_45_runs_succeed() {
     let runs = turbulent_cell(1..=5);
     let tab = table(&runs);
@@ -676,11 +681,13 @@ fn wilson_interval_matches_a_hand_value() {
 
 /// Touchdown target 2: the study of `scripts/touchdown_study.py` (207 runs, seeds 1001-1023 that no
 /// other test uses, delays 0.1-0.9 s in turn, light turbulence, TDPA on): the Wilson 95 % lower bound
-/// of the success rate is at least 0.90. Not met: 190 of 207 succeed (0.918, interval 0.872-0.948);
-/// 13 touch down outside the limits (12 on the sink, 0.51-0.68 m/s; one on the relative speed) and 4
-/// need a second retry (docs/touchdown_study.md).
+/// of the success rate is at least 0.90. Not met: with the aircraft's 5 ms internal step 178 of 207
+/// succeed (0.860, interval 0.806-0.901): 20 touch down outside the limits (most on the sink, up to
+/// 0.73 m/s) and 9 need a second retry. With the 1 ms step (`dt_internal = dt_autopilot = 1 ms`) 190 of
+/// 207 (0.918, interval 0.872-0.948; docs/touchdown_study.md); the autopilot rate alone (1 ms step,
+/// 5 ms autopilot) also gives 190.
 #[test]
-#[ignore = "not met: 190 of 207 succeed, Wilson 95 % lower bound 0.872 (< 0.90): touchdown sinks of 0.51-0.68 m/s in 12 runs (docs/touchdown_study.md)"]
+#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90) with the 5 ms internal step (190 of 207, 0.872, with the 1 ms step): touchdowns outside the limits, mostly on the sink (docs/touchdown_study.md)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_cell(1001..=1023);
     let n = runs.iter().filter(|r| success(r)).count();
