@@ -7,12 +7,19 @@
 mod common;
 use common::*;
 
-fn manoeuvre(h: f64, turbulence: i32) -> Vec<Sample> {
+/// `(dt_internal, dt_autopilot)` to set, or None for the defaults.
+type Rates = Option<(f64, f64)>;
+
+fn manoeuvre(h: f64, turbulence: i32, rates: Rates) -> Vec<Sample> {
     let mut inst = Inst::new("aircraft");
     assert_eq!(
         inst.set_int("turbulence", turbulence),
         fmi2_export::Status::Ok
     );
+    if let Some((dt, dt_ap)) = rates {
+        assert_eq!(inst.set("dt_internal", dt), fmi2_export::Status::Ok);
+        assert_eq!(inst.set("dt_autopilot", dt_ap), fmi2_export::Status::Ok);
+    }
     assert_eq!(inst.init(0.0, None), fmi2_export::Status::Ok);
     // Inputs change at multiples of 20 ms so that every grid sees them at the same instant.
     run(&mut inst, 30.0, h, |t, i| {
@@ -26,10 +33,10 @@ fn manoeuvre(h: f64, turbulence: i32) -> Vec<Sample> {
     })
 }
 
-fn compare(turbulence: i32) -> f64 {
-    let r20 = manoeuvre(0.02, turbulence);
-    let r10 = manoeuvre(0.01, turbulence);
-    let r05 = manoeuvre(0.005, turbulence);
+fn compare(turbulence: i32, rates: Rates) -> f64 {
+    let r20 = manoeuvre(0.02, turbulence, rates);
+    let r10 = manoeuvre(0.01, turbulence, rates);
+    let r05 = manoeuvre(0.005, turbulence, rates);
     let mut worst: f64 = 0.0;
     for (k, a) in r20.iter().enumerate() {
         for b in [&r10[2 * k], &r05[4 * k]] {
@@ -61,10 +68,25 @@ fn compare(turbulence: i32) -> f64 {
 
 #[test]
 fn communication_steps_of_5_10_20_ms_agree() {
-    let still = compare(0);
-    let turb = compare(2);
+    let still = compare(0, None);
+    let turb = compare(2, None);
     println!(
         "largest difference between 5/10/20 ms communication steps over 30 s: still air {still:.2e}, moderate turbulence {turb:.2e}"
+    );
+    assert!(still < 1e-6, "{still}");
+    assert!(turb < 1e-6, "{turb}");
+}
+
+/// The same with the autopilot held over several sub-steps (2.5 ms sub-steps, a tick every 10 ms): the
+/// ticks lie on the autopilot's own grid, so a 5 ms communication step that ends between two ticks
+/// changes nothing (its inputs, written every step, wait for the next tick).
+#[test]
+fn communication_steps_of_5_10_20_ms_agree_with_a_held_autopilot() {
+    let rates = Some((0.0025, 0.01));
+    let still = compare(0, rates);
+    let turb = compare(2, rates);
+    println!(
+        "held autopilot (2.5 ms sub-steps, 10 ms ticks), largest difference between 5/10/20 ms communication steps over 30 s: still air {still:.2e}, moderate turbulence {turb:.2e}"
     );
     assert!(still < 1e-6, "{still}");
     assert!(turb < 1e-6, "{turb}");
