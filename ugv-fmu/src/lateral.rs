@@ -25,12 +25,18 @@ pub fn wrap_pi(a: f64) -> f64 {
 
 /// Slip angle of the centre of gravity for steering angle delta, rad.
 pub fn slip_angle(p: &Params, delta: f64) -> f64 {
-    (p.l_r * delta.tan() / p.l_wb).atan()
+    slip_of_tan(p, delta.tan())
+}
+
+/// Slip angle from tan(delta) (the functions here share one tan per state), rad.
+fn slip_of_tan(p: &Params, tan_delta: f64) -> f64 {
+    (p.l_r * tan_delta / p.l_wb).atan()
 }
 
 /// Path curvature of the centre of gravity, cos(beta) tan(delta) / l_wb, 1/m.
 pub fn curvature(p: &Params, delta: f64) -> f64 {
-    slip_angle(p, delta).cos() * delta.tan() / p.l_wb
+    let tan_delta = delta.tan();
+    slip_of_tan(p, tan_delta).cos() * tan_delta / p.l_wb
 }
 
 /// Steering angle whose steady path curvature is `kappa` (exact inverse of [`curvature`]), rad.
@@ -71,10 +77,15 @@ impl LatState {
     /// explicit Euler for the angles) and the steering command `delta_cmd` held.
     pub fn step(&mut self, p: &Params, v0: f64, v1: f64, delta_cmd: f64, dt: f64) {
         let v = 0.5 * (v0 + v1);
-        let chi = self.psi + slip_angle(p, self.delta);
+        // One tan and one atan for the slip angle and the curvature (the same values as
+        // `slip_angle` and `curvature` give: the same operations in the same order).
+        let tan_delta = self.delta.tan();
+        let beta = slip_of_tan(p, tan_delta);
+        let chi = self.psi + beta;
         self.x += dt * v * chi.cos();
         self.y += dt * v * chi.sin();
-        self.psi = wrap_pi(self.psi + dt * v * curvature(p, self.delta));
+        let kappa = beta.cos() * tan_delta / p.l_wb;
+        self.psi = wrap_pi(self.psi + dt * v * kappa);
         // Ideal servo with a rate limit (CommonRoad: |v_delta| <= v_delta_max), then the angle limit.
         let max_change = p.delta_dot_max * dt;
         let d = (delta_cmd - self.delta).clamp_or_nan(-max_change, max_change);

@@ -294,8 +294,15 @@ impl Model for Ugv {
         let limits = self.limits();
         let rel = self.relative_at(t1);
         self.judge.observe(&limits, t1, dt, rel);
-        self.update_outputs(t1);
         Ok(StepOutcome::Continue)
+    }
+
+    /// The outputs once per communication step, at the end of its last sub-step (`t_now`, the same
+    /// value the sub-step used, so they are the bits an update after every sub-step gave): nothing
+    /// within a step reads them, and computing them after each of the ten 1 ms sub-steps was about
+    /// half of the model's cost (13 trigonometric calls each).
+    fn end_step(&mut self, _t: f64) {
+        self.update_outputs(self.t_now);
     }
 
     fn calculate(&mut self, t: f64) {

@@ -103,7 +103,6 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_lengths(f, vrs.len(), values.len()) {
             return s;
         }
-        let mut idx = Vec::with_capacity(vrs.len());
         for (&vr, value) in vrs.iter().zip(values) {
             let i = match self.lookup(f, vr, T::BASE) {
                 Ok(i) => i,
@@ -115,11 +114,12 @@ impl<M: Model> Instance<M> {
             if let Some(msg) = T::refusal(&self.meta.table.vars[i], value) {
                 return self.fail(Status::Error, &format!("{f}: {msg}"));
             }
-            idx.push(i);
         }
+        // Every reference was found above, so its table index is vr - 1 (`lookup`); no list of
+        // indices is kept (an allocation per call on the hot path of every importer).
         let meta = Arc::clone(&self.meta);
-        for (&i, value) in idx.iter().zip(values) {
-            if let Some((_, Some(set))) = T::accessors(&meta.table.vars[i].kind) {
+        for (&vr, value) in vrs.iter().zip(values) {
+            if let Some((_, Some(set))) = T::accessors(&meta.table.vars[vr as usize - 1].kind) {
                 set(&mut self.model, value.clone());
             }
         }
