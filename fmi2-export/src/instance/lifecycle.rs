@@ -2,7 +2,7 @@
 //! (FMI 2.0 sections 2.1.6 and 4.2.2).
 
 use super::{Instance, LogCategory, State, Status};
-use crate::model::{Causality, Kind, Model, StepOutcome};
+use crate::model::{Kind, Model, StepOutcome};
 use crate::state_machine::Function;
 
 /// Relative tolerance for comparing communication points: importers compute times as `t0 + n h` or by
@@ -119,9 +119,9 @@ impl<M: Model> Instance<M> {
     }
 
     fn first_non_finite_output(&self) -> Option<&'static str> {
-        for v in &self.meta.table.vars {
+        for &i in &self.meta.real_outputs {
+            let v = &self.meta.table.vars[i];
             if let Kind::Real { get, .. } = &v.kind
-                && v.causality == Causality::Output
                 && !get(&self.model).is_finite()
             {
                 return Some(v.name);

@@ -2,13 +2,26 @@
 
 use std::collections::HashMap;
 
-use crate::model::{Kind, Model, Var, VarTable};
+use crate::model::{BaseType, Causality, Kind, Model, Var, VarTable, Variability};
+
+/// What the value functions check of a variable on every call, kept apart from the (large)
+/// declarations so that a batch of references reads one small array (the hot path of every importer).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct VarClass {
+    pub base: BaseType,
+    pub causality: Causality,
+    pub variability: Variability,
+}
 
 /// Everything about a model that does not change between instances: the variable table, a name index,
 /// the generated modelDescription.xml and its GUID.
 pub struct Meta<M> {
     pub table: VarTable<M>,
     by_name: HashMap<&'static str, u32>,
+    /// Per table index: base type, causality and variability.
+    pub(crate) classes: Vec<VarClass>,
+    /// Table indices of the Real outputs (checked for finiteness after every step).
+    pub real_outputs: Vec<usize>,
     pub guid: String,
     pub xml: String,
 }
@@ -26,11 +39,41 @@ impl<M: Model> Meta<M> {
             by_name.insert(v.name, i as u32 + 1);
         }
         let (xml, guid) = crate::xml::model_description::<M>(&table);
+        let classes = table
+            .vars
+            .iter()
+            .map(|v| VarClass {
+                base: v.base_type(),
+                causality: v.causality,
+                variability: v.variability,
+            })
+            .collect();
+        let real_outputs = table
+            .vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                matches!(v.kind, Kind::Real { .. }) && v.causality == Causality::Output
+            })
+            .map(|(i, _)| i)
+            .collect();
         Meta {
             table,
             by_name,
+            classes,
+            real_outputs,
             guid,
             xml,
+        }
+    }
+
+    /// Base type, causality and variability behind a value reference (None for `time` and unknown
+    /// references).
+    pub fn class(&self, vr: u32) -> Option<VarClass> {
+        if vr == 0 {
+            None
+        } else {
+            self.classes.get(vr as usize - 1).copied()
         }
     }
 

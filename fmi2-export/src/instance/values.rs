@@ -9,7 +9,8 @@ use crate::state_machine::Function;
 
 impl<M: Model> Instance<M> {
     fn lookup(&mut self, function: &str, vr: u32, expected: BaseType) -> Result<usize, Status> {
-        match self.meta.var(vr) {
+        match self.meta.class(vr) {
+            Some(c) if c.base == expected => Ok(vr as usize - 1),
             None => {
                 let msg = if vr == 0 && expected == BaseType::Real {
                     format!("{function}: value reference 0 is the independent variable time")
@@ -18,42 +19,40 @@ impl<M: Model> Instance<M> {
                 };
                 Err(self.fail(Status::Error, &msg))
             }
-            Some(v) if v.base_type() != expected => {
+            Some(c) => {
+                let name = self.meta.table.vars[vr as usize - 1].name;
                 let msg = format!(
-                    "{function}: value reference {vr} ({}) is of type {}, not {}",
-                    v.name,
-                    v.base_type().as_str(),
+                    "{function}: value reference {vr} ({name}) is of type {}, not {}",
+                    c.base.as_str(),
                     expected.as_str()
                 );
                 Err(self.fail(Status::Error, &msg))
             }
-            Some(_) => Ok(vr as usize - 1),
         }
     }
 
     /// May variable `idx` be set in the current state?
     fn check_settable(&mut self, function: &str, idx: usize) -> Result<(), Status> {
-        let v = &self.meta.table.vars[idx];
-        let (name, causality, variability) = (v.name, v.causality, v.variability);
-        let settable_kind = matches!(causality, Causality::Input | Causality::Parameter);
-        if !settable_kind {
-            let msg = format!(
-                "{function}: {name} has causality {} and cannot be set",
-                causality.as_str()
-            );
-            return Err(self.fail(Status::Error, &msg));
-        }
+        let c = self.meta.classes[idx];
+        let settable_kind = matches!(c.causality, Causality::Input | Causality::Parameter);
         // The state itself was checked on entry (`LEGAL_STATES`); after initialization a fixed parameter
         // keeps its value (FMI 2.0 section 2.2.7, variability "fixed").
-        if self.state == State::StepComplete
-            && causality == Causality::Parameter
-            && variability == Variability::Fixed
-        {
-            let msg =
-                format!("{function}: fixed parameter {name} cannot be set after initialization");
-            return Err(self.fail(Status::Error, &msg));
+        let fixed_now = self.state == State::StepComplete
+            && c.causality == Causality::Parameter
+            && c.variability == Variability::Fixed;
+        if settable_kind && !fixed_now {
+            return Ok(());
         }
-        Ok(())
+        let name = self.meta.table.vars[idx].name;
+        let msg = if !settable_kind {
+            format!(
+                "{function}: {name} has causality {} and cannot be set",
+                c.causality.as_str()
+            )
+        } else {
+            format!("{function}: fixed parameter {name} cannot be set after initialization")
+        };
+        Err(self.fail(Status::Error, &msg))
     }
 
     fn check_lengths(&mut self, function: &str, n_vr: usize, n_val: usize) -> Result<(), Status> {
