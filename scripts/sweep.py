@@ -311,11 +311,12 @@ def execute(todo, opts, n_jobs, dask_address, batch, on_result):
         size = batch or batch_size(len(todo), n_jobs)
         with cf.ThreadPoolExecutor(max_workers=n_jobs) as pool:  # each thread waits on one master process
             futures = {pool.submit(run_batch, b, opts): b for b in batches(todo, size)}
-            for fut in cf.as_completed(futures):
+            for fut in cf.as_completed(list(futures)):
+                batch_runs = futures.pop(fut)  # a finished task's rows are not kept after on_result
                 try:
                     results = fut.result()
                 except Exception as e:  # noqa: BLE001 - run_one does not raise; this is a bug guard
-                    results = failed_batch(futures[fut], f"task failed: {type(e).__name__}: {e}")
+                    results = failed_batch(batch_runs, f"task failed: {type(e).__name__}: {e}")
                 for run, row in results:
                     on_result(run, row)
         return
@@ -348,11 +349,15 @@ def execute(todo, opts, n_jobs, dask_address, batch, on_result):
         work = batches(todo, batch or batch_size(len(todo), n_threads))
         futures = client.map(run_batch, work, opts=opts, retries=2, pure=False, key=[task_key(b) for b in work])
         batch_of = {f.key: b for f, b in zip(futures, work)}
-        for fut in as_completed(futures):
+        done = as_completed(futures)
+        del futures, work  # only `done` holds the pending tasks: a finished one is released below
+        for fut in done:
+            batch_runs = batch_of.pop(fut.key)
             try:
                 results = fut.result()
             except Exception as e:  # noqa: BLE001 - e.g. KilledWorker after its retries: rows, not a crash
-                results = failed_batch(batch_of[fut.key], f"task {fut.key} failed: {type(e).__name__}: {e}")
+                results = failed_batch(batch_runs, f"task {fut.key} failed: {type(e).__name__}: {e}")
+            fut.release()  # the cluster drops the result (a worker's memory stays flat over a long sweep)
             for run, row in results:
                 on_result(run, row)
     finally:
@@ -422,7 +427,6 @@ def main(argv=None):
     a.out.parent.mkdir(parents=True, exist_ok=True)
     fields = ["run_id", "replicate", *names, *SEED_VARS, *RESULT_FIELDS]
     append = a.resume and a.out.exists()
-    rows = []
     if append:
         with a.out.open() as f:
             rows = [r for r in csv.DictReader(f) if r.get("status") == "ok"]
@@ -444,7 +448,6 @@ def main(argv=None):
                    **dict(zip(SEED_VARS, run["seeds"])), **res}
             w.writerow(row)
             f.flush()
-            rows.append({k: str(v) for k, v in row.items()})
             progress.done(row)
 
         try:
@@ -452,6 +455,9 @@ def main(argv=None):
         finally:
             progress.close()
     wall = time.perf_counter() - t0
+    # The table comes from the CSV, not from rows kept in memory: a long sweep's driver stays flat.
+    with a.out.open() as f:
+        rows = list(csv.DictReader(f))
     n_err = sum(1 for r in rows if r.get("status") != "ok")
     print(f"{len(todo)} runs in {wall:.1f} s ({len(runs) - len(todo)} already done), {n_err} failed; rows in {a.out}")
     print_table(aggregate(rows, names))
