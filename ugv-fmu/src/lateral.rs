@@ -29,7 +29,7 @@ pub fn slip_angle(p: &Params, delta: f64) -> f64 {
 }
 
 /// Slip angle from tan(delta) (the functions here share one tan per state), rad.
-fn slip_of_tan(p: &Params, tan_delta: f64) -> f64 {
+pub fn slip_of_tan(p: &Params, tan_delta: f64) -> f64 {
     (p.l_r * tan_delta / p.l_wb).atan()
 }
 
@@ -76,11 +76,34 @@ impl LatState {
     /// Advance by dt with the speed going from `v0` to `v1` (trapezoidal speed for the position,
     /// explicit Euler for the angles) and the steering command `delta_cmd` held.
     pub fn step(&mut self, p: &Params, v0: f64, v1: f64, delta_cmd: f64, dt: f64) {
+        let tan_delta = self.delta.tan();
+        self.step_with_slip(
+            p,
+            v0,
+            v1,
+            delta_cmd,
+            dt,
+            tan_delta,
+            slip_of_tan(p, tan_delta),
+        );
+    }
+
+    /// [`LatState::step`] given tan(delta) and the slip angle of the present delta (a caller that
+    /// has them already saves the trigonometry; the same values, so the same bits).
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_with_slip(
+        &mut self,
+        p: &Params,
+        v0: f64,
+        v1: f64,
+        delta_cmd: f64,
+        dt: f64,
+        tan_delta: f64,
+        beta: f64,
+    ) {
         let v = 0.5 * (v0 + v1);
         // One tan and one atan for the slip angle and the curvature (the same values as
         // `slip_angle` and `curvature` give: the same operations in the same order).
-        let tan_delta = self.delta.tan();
-        let beta = slip_of_tan(p, tan_delta);
         let chi = self.psi + beta;
         self.x += dt * v * chi.cos();
         self.y += dt * v * chi.sin();

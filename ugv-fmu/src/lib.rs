@@ -99,9 +99,50 @@ pub struct Ugv {
     /// input write) and records `f_est_applied`.
     inputs_new: bool,
     initialized: bool,
+    /// tan(delta) and the slip angle of the last steering angle asked for (not part of the state).
+    #[serde(skip)]
+    slip_memo: std::cell::Cell<SlipMemo>,
+}
+
+/// The trigonometry of one steering angle: a sub-step asks for the same delta three times (course
+/// at its start, the plant step, the platform at the end of the previous sub-step), and tan/atan
+/// were a third of the model's cost. Keyed on the bits of delta, l_r and l_wb, so a hit returns the
+/// values a fresh computation gives.
+#[derive(Debug, Clone, Copy, Default)]
+struct SlipMemo {
+    delta: f64,
+    l_r: f64,
+    l_wb: f64,
+    tan_delta: f64,
+    beta: f64,
 }
 
 impl Ugv {
+    /// (tan(delta), beta) of the present steering angle, as [`lateral::slip_angle`] computes them.
+    fn slip(&self) -> (f64, f64) {
+        let (d, p) = (self.lat.delta, &self.p);
+        let m = self.slip_memo.get();
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        if same(m.delta, d) && same(m.l_r, p.l_r) && same(m.l_wb, p.l_wb) {
+            return (m.tan_delta, m.beta);
+        }
+        let tan_delta = d.tan();
+        let beta = lateral::slip_of_tan(p, tan_delta);
+        self.slip_memo.set(SlipMemo {
+            delta: d,
+            l_r: p.l_r,
+            l_wb: p.l_wb,
+            tan_delta,
+            beta,
+        });
+        (tan_delta, beta)
+    }
+
+    /// Course chi = psi + beta in (-pi, pi] ([`LatState::course`]).
+    fn course(&self) -> f64 {
+        lateral::wrap_pi(self.lat.psi + self.slip().1)
+    }
+
     fn limits(&self) -> Limits {
         Limits {
             half_length: self.p.platform_half_length,
@@ -120,7 +161,7 @@ impl Ugv {
     }
 
     fn platform(&self) -> Platform {
-        let chi = self.lat.course(&self.p);
+        let chi = self.course();
         Platform {
             x: self.lat.x,
             y: self.lat.y,
@@ -197,7 +238,8 @@ impl Ugv {
     fn update_outputs(&mut self, t: f64) {
         let p = &self.p;
         let v = self.lon.v;
-        let chi = self.lat.course(p);
+        let chi = self.course();
+        let (tan_delta, beta) = self.slip();
         let o = &mut self.out;
         o.vx = v * chi.cos();
         o.vy = v * chi.sin();
@@ -208,7 +250,7 @@ impl Ugv {
         o.f_lat_est = p.m_g * course_control::a_y_request(p, v, chi, self.u.chi_des);
         o.df_lat_dchi = p.m_g * course_control::a_y_slope(p, v);
         o.a_x = self.lon.accel(p);
-        o.a_y = v * v * lateral::curvature(p, self.lat.delta);
+        o.a_y = v * v * (beta.cos() * tan_delta / p.l_wb); // lateral::curvature
         let rel = self.relative_at(t);
         self.out.rel = rel;
     }
@@ -274,7 +316,8 @@ impl Model for Ugv {
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
         let p = self.p;
         let v = self.lon.v;
-        let chi = self.lat.course(&p);
+        let chi = self.course();
+        let (tan_delta, beta) = self.slip();
         // Controllers at the state at the start of the sub-step, inputs held.
         let f_req = self.pi.request(&p, v, self.u.v_k_des);
         let f_sat = longitudinal::saturate(&p, v, f_req);
@@ -288,7 +331,8 @@ impl Model for Ugv {
         // Plant and integrator.
         self.pi.step(&p, v, self.u.v_k_des, f_req, f_sat, dt);
         self.lon.step(&p, f_sat, dt);
-        self.lat.step(&p, v, self.lon.v, delta_cmd, dt);
+        self.lat
+            .step_with_slip(&p, v, self.lon.v, delta_cmd, dt, tan_delta, beta);
         let t1 = t + dt;
         self.t_now = t1;
         let limits = self.limits();
