@@ -67,6 +67,7 @@ TARGETS = {
     "master_over_floor_clock_corrected": (1.10, "<="),
     "sweep_speedup_2_over_1": (1.8, ">="),
     "sweep_rss_end_over_100": (1.10, "<="),
+    "sweep_rss_late_over_100": (1.10, "<="),
     "aircraft_speedup": (3.0, ">="),
     "landing_rtf_speedup": (2.5, ">="),
 }
@@ -360,17 +361,24 @@ def bench_memory(a, landing):
             raise RuntimeError(f"memory sweep failed ({p.returncode}): {err.strip()[-500:]}")
         n_done = rows_of(out)
     at_first = next((s for s in samples if s[0] >= n_first), None)
+    # Late in the sweep but before its end, where the driver reads the CSV back for its final table
+    # (a one-time cost of the table's size, not growth per run).
+    late_rows = max(n_first + 1, int(0.9 * n_total))
+    late = next((s for s in samples if s[0] >= late_rows), None)
     last = samples[-1] if samples else None
-    if at_first is None or last is None or n_done < n_total:
+    if at_first is None or late is None or last is None or n_done < n_total:
         raise RuntimeError(f"memory sweep: {n_done} of {n_total} rows, {len(samples)} samples")
     return {
         "method": f"one landing: max RSS of the master process ({a.stop_time} s, os.wait4); sweep: "
                   f"VmRSS of scripts/sweep.py (--jobs 2, {n_total} runs of {a.mem_stop_time} s) sampled "
-                  f"every 10 ms, at the first sample with >= {n_first} rows and at the last sample",
+                  f"every 10 ms, at the first samples with >= {n_first} and >= {late_rows} rows (growth "
+                  f"per run between them) and at the last sample (with the final table)",
         "landing_max_rss_mb": landing["max_rss_mb"],
-        "sweep_rss_at_rows": {str(at_first[0]): at_first[1], str(last[0]): last[1]},
+        "sweep_rss_at_rows": {str(at_first[0]): at_first[1], str(late[0]): late[1], str(last[0]): last[1]},
+        "sweep_growth_kb_per_run": (late[1] - at_first[1]) * 1024 / max(1, late[0] - at_first[0]),
         "sweep_runs": n_done,
-        "ratios": {"sweep_rss_end_over_100": last[1] / at_first[1]},
+        "ratios": {"sweep_rss_late_over_100": late[1] / at_first[1],
+                   "sweep_rss_end_over_100": last[1] / at_first[1]},
     }
 
 
@@ -521,7 +529,8 @@ def print_table(report, file=sys.stdout):
     s5 = report["sections"].get("5 memory")
     if done(s5):
         rss = ", ".join(f"{v:.1f} MB at {k} rows" for k, v in s5["sweep_rss_at_rows"].items())
-        print(f"memory: one landing {s5['landing_max_rss_mb']:.1f} MB max RSS; sweep driver {rss}", file=file)
+        print(f"memory: one landing {s5['landing_max_rss_mb']:.1f} MB max RSS; sweep driver {rss} "
+              f"({s5['sweep_growth_kb_per_run']:.2f} kB per run between the first two)", file=file)
     s6 = report["sections"].get("6 FMUs vs baseline")
     if done(s6):
         print("per step (us), old -> new: " + ", ".join(

@@ -26,7 +26,7 @@ EXPECTED = {
                    "libcosim_default_one_core_over_master"],
     "3 FMPy": ["master_rtf_over_fmpy_rtf"],
     "4 sweep": ["sweep_speedup_2_over_1"],
-    "5 memory": ["sweep_rss_end_over_100"],
+    "5 memory": ["sweep_rss_end_over_100", "sweep_rss_late_over_100"],
     "6 FMUs vs baseline": ["aircraft_speedup", "channel_speedup", "tdpa_speedup", "ugv_speedup",
                            "landing_rtf_speedup"],
 }
