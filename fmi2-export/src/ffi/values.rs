@@ -66,6 +66,21 @@ unsafe fn values<'a, M: Model, A: ValueArray<'a>>(
     })
 }
 
+/// Values per call that the getters and setters convert on the stack; a longer call uses the heap.
+const STACK_VALUES: usize = 128;
+
+/// Hand `f` a buffer of `n` values set to `init`: on the stack up to [`STACK_VALUES`], else a `Vec`
+/// (a heap allocation and free in every fmi2Get/Set call were a measurable part of an importer's
+/// step; the values themselves are the same).
+fn with_buffer<T: Copy, R>(n: usize, init: T, f: impl FnOnce(&mut [T]) -> R) -> R {
+    if n <= STACK_VALUES {
+        let mut buf = [init; STACK_VALUES];
+        f(&mut buf[..n])
+    } else {
+        f(&mut vec![init; n])
+    }
+}
+
 macro_rules! getter {
     ($fname:ident, $variant:ident, $cty:ty, $rty:ty, $init:expr, $get:ident, $conv:expr) => {
         /// # Safety
@@ -85,14 +100,15 @@ macro_rules! getter {
                     nvr,
                     value,
                     |comp, vrs, mut out| {
-                        let mut tmp: Vec<$rty> = vec![$init; vrs.len()];
-                        let s = comp.inst.$get(vrs, &mut tmp);
-                        if s <= Status::Warning {
-                            for (o, t) in out.iter_mut().zip(tmp) {
-                                *o = $conv(t);
+                        with_buffer(vrs.len(), $init, |tmp: &mut [$rty]| {
+                            let s = comp.inst.$get(vrs, tmp);
+                            if s <= Status::Warning {
+                                for (o, &t) in out.iter_mut().zip(tmp.iter()) {
+                                    *o = $conv(t);
+                                }
                             }
-                        }
-                        s
+                            s
+                        })
                     },
                 )
             }
@@ -125,8 +141,13 @@ macro_rules! setter {
             // SAFETY: the caller's contract is the one `values` requires.
             unsafe {
                 values::<M, _>(c, Function::$variant, vr, nvr, value, |comp, vrs, vals| {
-                    let conv: Vec<_> = vals.iter().map(|&v| $conv(v)).collect();
-                    comp.inst.$set(vrs, &conv)
+                    let n = vals.len();
+                    with_buffer(n, Default::default(), |conv| {
+                        for (c, &v) in conv.iter_mut().zip(vals.iter()) {
+                            *c = $conv(v);
+                        }
+                        comp.inst.$set(vrs, conv)
+                    })
                 })
             }
         }
