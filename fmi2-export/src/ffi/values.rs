@@ -67,7 +67,9 @@ unsafe fn values<'a, M: Model, A: ValueArray<'a>>(
 }
 
 /// Values per call that the getters and setters convert on the stack; a longer call uses the heap.
-const STACK_VALUES: usize = 128;
+/// The buffer is initialized on every call, so it is sized for an importer's typical batch (the
+/// landing passes at most 37 values per call), not for the largest.
+const STACK_VALUES: usize = 48;
 
 /// Hand `f` a buffer of `n` values set to `init`: on the stack up to [`STACK_VALUES`], else a `Vec`
 /// (a heap allocation and free in every fmi2Get/Set call were a measurable part of an importer's
