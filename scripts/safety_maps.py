@@ -106,7 +106,7 @@ def heat_maps(table, xs, ys, x_label, y_label, y_names, title, path):
                 p[i, j] = c["k"] / c["n"]
                 txt = f"{c['k']}/{c['n']}\n[{c['lo']:.2f}, {c['hi']:.2f}]"
                 ax.text(j, i, txt, ha="center", va="center", fontsize=7.5,
-                        color="black" if 0.25 < p[i, j] < 0.85 else "white")
+                        color="white" if p[i, j] < 0.15 or p[i, j] > 0.95 else "black")
         im = ax.imshow(p, vmin=0, vmax=1, cmap="RdYlGn", origin="lower", aspect="auto")
         ax.set_xticks(range(len(xs)), xs)
         ax.set_yticks(range(len(ys)), [y_names.get(y, y) for y in ys])
