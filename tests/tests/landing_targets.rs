@@ -355,15 +355,14 @@ fn at_0_9_s_the_pc_acts_permanently() {
 
 /// Light turbulence (`fig9.ssv`, the touchdown study's cell): with the PO/PC the aircraft reaches the
 /// platform at every delay with at most one retry and never crashes, and stays passive; at 0.9 s it
-/// lands in 30-70 s with the PC acting on more than 30 % of the steps (R6). Met with the aircraft's 5
-/// ms internal step (PC duty 57 % at 0.9 s), whose Dryden samples (one per internal step) are another
-/// realisation of seed 1 than the 1 ms step's, with which the duty stayed below 30 %: kept ignored
-/// while the verdict depends on the realisation. Earlier, with the fidelity defaults: at 0.3 s (seed 1) the touchdown sinks at 1.27 m/s, a crash (also 1.18 m/s with
+/// lands in 30-70 s with the PC acting on more than 30 % of the steps (R6). Met with the aircraft's
+/// default 5 ms internal step (PC duty 57 % at 0.9 s); its Dryden samples (one per internal step)
+/// are another realisation of seed 1 than the former 1 ms step's, with which the duty stayed below
+/// 30 %, so the verdict depends on the realisation (README). Earlier, with the fidelity defaults: at 0.3 s (seed 1) the touchdown sinks at 1.27 m/s, a crash (also 1.18 m/s with
 /// a 1 m/s descent ramp; with 0.75 m/s the 0.6 s run sinks at 1.26 m/s): without flare control the
 /// sink near the platform is the gusts' (README). Passivity in turbulence is asserted by
 /// `passivity_holds_in_the_turbulence_seeds_where_thrust_limits_act`.
 #[test]
-#[ignore = "R6 depends on the turbulence realisation: met with the 5 ms internal step's (PC duty 57 % at 0.9 s, seed 1), not with the 1 ms step's (below 30 % with the initial storage; README)"]
 fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
     let runs = sweep(true);
     let tab = table(runs);
@@ -390,11 +389,10 @@ fn tdpa_on_sweep_reaches_the_platform_everywhere_and_stays_passive() {
 
 /// R4 in full: every touchdown within the landing limits, in light turbulence (`fig9.ssv`, seed 1).
 /// With the flare loop the touchdown sink is the gusts' at the loop's bandwidth (std about 0.2 m/s near
-/// the surface), so the verdict depends on the realisation: met with the aircraft's 5 ms internal step
-/// (largest sink 0.454 m/s, at 0.1 s), not with the 1 ms step's realisation of the same seed (0.590
-/// m/s at 0.1 s; README, "Touchdown").
+/// the surface), so the verdict depends on the realisation: met with the aircraft's default 5 ms
+/// internal step (largest sink 0.454 m/s, at 0.1 s), not with the former 1 ms step's realisation of
+/// the same seed (0.590 m/s at 0.1 s; README, "Touchdown").
 #[test]
-#[ignore = "R4 in light turbulence, seed 1, depends on the realisation: met with the 5 ms internal step's (largest sink 0.454 m/s), not with the 1 ms step's (0.590 m/s at 0.1 s, limit 0.5; README, Touchdown)"]
 fn tdpa_on_sweep_lands_within_the_limits_at_every_delay() {
     let runs = sweep(true);
     let tab = table(runs);
