@@ -18,6 +18,26 @@ pub fn root() -> PathBuf {
         .to_path_buf()
 }
 
+/// The master binary of this build profile (`target/<profile>/landing-master`, built with the
+/// workspace), or `$LANDING_MASTER`; for the tests that run the landing as a user does.
+pub fn master() -> PathBuf {
+    if let Some(p) = std::env::var_os("LANDING_MASTER") {
+        return PathBuf::from(p);
+    }
+    let exe = std::env::current_exe().expect("the test binary's path");
+    let p = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("target/<profile>/deps/<test>")
+        .join("landing-master");
+    assert!(
+        p.is_file(),
+        "{} is missing: cargo build -p landing-master",
+        p.display()
+    );
+    p
+}
+
 /// `(modelIdentifier, crate)` of every FMU in `fmus/fmus.txt`.
 pub fn fmu_list() -> Vec<(String, String)> {
     let text = std::fs::read_to_string(root().join("fmus/fmus.txt")).expect("fmus/fmus.txt");

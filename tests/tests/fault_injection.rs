@@ -5,8 +5,9 @@
 //! passivity margin of both TDPA sides (the accounting after the PC, on the applied quantities:
 //! `tdpa_x.margin`) stays >= -eps. The README's fault-injection table gives the measured outcomes.
 
-use std::path::PathBuf;
 use std::sync::OnceLock;
+
+use conformance::{master, root};
 
 use landing_master::{Options, Simulation, System};
 
@@ -14,31 +15,6 @@ use landing_master::{Options, Simulation, System};
 const EPS: f64 = 1e-6;
 /// Start of DESCENT in the default landing, s (`tdpa_a.phase` turns 2).
 const T_DESCENT: f64 = 35.7;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-/// The master binary of this build profile (`target/<profile>/landing-master`, built with the
-/// workspace), or `$LANDING_MASTER`.
-fn master() -> PathBuf {
-    if let Some(p) = std::env::var_os("LANDING_MASTER") {
-        return PathBuf::from(p);
-    }
-    let exe = std::env::current_exe().unwrap();
-    let p = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("landing-master");
-    assert!(
-        p.is_file(),
-        "{} is missing: cargo build -p landing-master",
-        p.display()
-    );
-    p
-}
 
 fn system() -> &'static System {
     static SYS: OnceLock<System> = OnceLock::new();

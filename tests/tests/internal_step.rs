@@ -4,33 +4,14 @@
 //! touches down within 0.02 s and within 2 cm (distance of the touchdown points on the platform,
 //! `(dx_td, dy_td)`) of the reference's touchdown. Run `cargo build --release -p landing-master && scripts/package` first.
 
-use std::path::PathBuf;
 use std::process::Command;
+
+use conformance::{master, root};
 
 /// Touchdown time tolerance against the reference, s.
 const TOL_T: f64 = 0.02;
 /// Touchdown position tolerance against the reference (distance in the platform's plane), m.
 const TOL_XY: f64 = 0.02;
-
-/// The master binary of this build profile (`target/<profile>/landing-master`), or `$LANDING_MASTER`.
-fn master() -> PathBuf {
-    if let Some(p) = std::env::var_os("LANDING_MASTER") {
-        return PathBuf::from(p);
-    }
-    let exe = std::env::current_exe().unwrap();
-    let p = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("landing-master");
-    assert!(
-        p.is_file(),
-        "{} is missing: cargo build -p landing-master",
-        p.display()
-    );
-    p
-}
 
 /// `(landing_time, dx_td, dy_td)` of the default landing with `sets` (`--set` overrides).
 fn touchdown(label: &str, sets: &[&str]) -> (f64, f64, f64) {
@@ -39,7 +20,7 @@ fn touchdown(label: &str, sets: &[&str]) -> (f64, f64, f64) {
     let json = dir.join("s.json");
     let mut cmd = Command::new(master());
     cmd.arg("run")
-        .arg(conformance::root().join("fmus/Landing.ssp"))
+        .arg(root().join("fmus/Landing.ssp"))
         .args(["--stop-when", "ugv.landed", "--stop-when", "ugv.crashed"])
         .args(["--stop-time", "150", "--summary-json"])
         .arg(&json);
