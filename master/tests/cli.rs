@@ -439,13 +439,14 @@ fn inspect_prints_instances_connectors_parameters_connections_and_the_order() {
 fn progress_lines_go_to_stderr_and_change_nothing_else() {
     let ssp = landing_ssp();
     let out = scratch("cli_progress");
-    // About 100000 steps: several seconds at this master's speed, so past the 1 s delay.
+    // About 500000 steps: several seconds at this master's speed (about 1000x real time), so past
+    // the 1 s delay of the first progress line.
     let run = |name: &str, flag: &[&str]| {
         let csv = out.join(format!("{name}.csv"));
         let mut args = vec![
             ssp.to_str().unwrap(),
             "--stop-time",
-            "1000",
+            "5000",
             "--record",
             "ugv.*",
             "--decimation",
@@ -467,7 +468,7 @@ fn progress_lines_go_to_stderr_and_change_nothing_else() {
         .collect();
     assert!(!lines.is_empty(), "no progress line: {err_p}");
     assert!(
-        lines[0].contains(" / 1000 s (") && lines[0].contains("x real time, ETA "),
+        lines[0].contains(" / 5000 s (") && lines[0].contains("x real time, ETA "),
         "{}",
         lines[0]
     );
@@ -526,7 +527,10 @@ fn a_timeout_stops_the_run_exits_3_and_keeps_the_rows_and_the_summary() {
         .unwrap()
         .parse()
         .unwrap();
-    assert_eq!(last_t, end);
+    // The time column is written to the step's resolution (record.rs, `format_time`: float noise
+    // such as 178.45000000000002 shows as 178.45), so the last row is identified by its step.
+    assert_eq!((last_t / 0.01).round() as u64, steps, "{last_t} {end}");
+    assert_eq!((end / 0.01).round() as u64, steps, "{end}");
     let stdout = text(&o.stdout);
     assert!(
         stdout.contains("stop reason       interrupted at t = ")
