@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{9e498463-8958-846c-b416-f33e0ebf0fd0}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{3d311365-3ff6-8c9d-bcba-89d3e6c400a9}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Ugv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -193,109 +193,112 @@
     <ScalarVariable name="t_td" valueReference="43" description="Time of the touchdown or crash event (-1 while pending)" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="x0" valueReference="44" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_state" valueReference="44" description="Time at which the outputs hold (this FMU&apos;s current time): an importer stepping the vehicles in sequence hands the car&apos;s state of the step&apos;s end to the aircraft, which extrapolates from this time rather than from the time of the write" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x0" valueReference="45" description="Initial position along the runway" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y0" valueReference="45" description="Initial lateral position" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="y0" valueReference="46" description="Initial lateral position" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k0" valueReference="46" description="Initial ground speed (steady state: drive force = road load, integrator preset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V_k0" valueReference="47" description="Initial ground speed (steady state: drive force = road load, integrator preset)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0" max="60" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="chi0" valueReference="47" description="Initial course and heading" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="chi0" valueReference="48" description="Initial course and heading" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_g" valueReference="48" description="Mass of car plus platform" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_g" valueReference="49" description="Mass of car plus platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="100" max="20000" start="1650"/>
     </ScalarVariable>
-    <ScalarVariable name="flow_field" valueReference="49" description="Publish the car&apos;s flow field at the aircraft (wind_car_x/y/z): a 3-D Rankine body with its road image (Katz &amp; Plotkin); off = still air" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flow_field" valueReference="50" description="Publish the car&apos;s flow field at the aircraft (wind_car_x/y/z): a 3-D Rankine body with its road image (Katz &amp; Plotkin); off = still air" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="flow_area" valueReference="50" description="Flow field: frontal area of car plus platform" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flow_area" valueReference="51" description="Flow field: frontal area of car plus platform" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="50" start="2.6"/>
     </ScalarVariable>
-    <ScalarVariable name="flow_length" valueReference="51" description="Flow field: source-sink distance (the body&apos;s length)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flow_length" valueReference="52" description="Flow field: source-sink distance (the body&apos;s length)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="50" start="4.5"/>
     </ScalarVariable>
-    <ScalarVariable name="flow_z_body" valueReference="52" description="Flow field: height of source and sink above the road" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flow_z_body" valueReference="53" description="Flow field: height of source and sink above the road" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="CdA" valueReference="53" description="Drag area C_d A_f (car plus platform and rack)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="CdA" valueReference="54" description="Drag area C_d A_f (car plus platform and rack)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" min="0" max="20" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="C_rr" valueReference="54" description="Rolling-resistance coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="C_rr" valueReference="55" description="Rolling-resistance coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.1" start="0.012"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="55" description="Air density" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho" valueReference="56" description="Air density" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0.5" max="1.5" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="P_max" valueReference="56" description="Maximum drive power at the wheels" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P_max" valueReference="57" description="Maximum drive power at the wheels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" min="1000" max="2000000" start="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="mu" valueReference="57" description="Tyre-road friction coefficient" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu" valueReference="58" description="Tyre-road friction coefficient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="1.5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="k_drive" valueReference="58" description="Share of the weight on the driven axle (traction limit mu k_drive m_g g)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k_drive" valueReference="59" description="Share of the weight on the driven axle (traction limit mu k_drive m_g g)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.1" max="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="a_brake" valueReference="59" description="Braking deceleration limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a_brake" valueReference="60" description="Braking deceleration limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="15" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_drive" valueReference="60" description="First-order lag of powertrain and brakes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_drive" valueReference="61" description="First-order lag of powertrain and brakes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" max="10" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_v" valueReference="61" description="Speed loop: closed-loop time constant of the response to V_k_des (K_pv = 1/tau_v + 1/tau_vi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_v" valueReference="62" description="Speed loop: closed-loop time constant of the response to V_k_des (K_pv = 1/tau_v + 1/tau_vi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.1" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_vi" valueReference="62" description="Speed loop: time constant of the integral pole (K_iv = 1/(tau_v tau_vi))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_vi" valueReference="63" description="Speed loop: time constant of the integral pole (K_iv = 1/(tau_v tau_vi))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.1" max="100000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="T_t_v" valueReference="63" description="Speed loop: back-calculation anti-windup tracking time constant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_t_v" valueReference="64" description="Speed loop: back-calculation anti-windup tracking time constant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.01" max="100000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="l_wb" valueReference="64" description="Wheelbase (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_wb" valueReference="65" description="Wheelbase (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.5" max="10" start="2.578"/>
     </ScalarVariable>
-    <ScalarVariable name="l_r" valueReference="65" description="Centre of gravity to rear axle (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l_r" valueReference="66" description="Centre of gravity to rear axle (BMW 320i)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="1.422"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_max" valueReference="66" description="Steering-angle limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_max" valueReference="67" description="Steering-angle limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="0.01" max="1.5" start="1.066"/>
     </ScalarVariable>
-    <ScalarVariable name="delta_dot_max" valueReference="67" description="Steering-rate limit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delta_dot_max" valueReference="68" description="Steering-rate limit" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" min="0.01" max="10" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="K_chi" valueReference="68" description="Course gain: commanded course rate per course error (tau_chi = 1/K_chi)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_chi" valueReference="69" description="Course gain: commanded course rate per course error (tau_chi = 1/K_chi)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="20" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="a_y_max" valueReference="69" description="Lateral-acceleration limit of the course controller" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a_y_max" valueReference="70" description="Lateral-acceleration limit of the course controller" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.1" max="15" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="platform_height" valueReference="70" description="Height of the platform surface above the road (car roof plus rack and net)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="platform_height" valueReference="71" description="Height of the platform surface above the road (car roof plus rack and net)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="1.75"/>
     </ScalarVariable>
-    <ScalarVariable name="platform_half_length" valueReference="71" description="Half-length of the platform footprint, along the car" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="platform_half_length" valueReference="72" description="Half-length of the platform footprint, along the car" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="platform_half_width" valueReference="72" description="Half-width of the platform footprint, across the car" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="platform_half_width" valueReference="73" description="Half-width of the platform footprint, across the car" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="20" start="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="dx_td_max" valueReference="73" description="Landing limit on |dx| at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dx_td_max" valueReference="74" description="Landing limit on |dx| at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="20" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="dy_td_max" valueReference="74" description="Landing limit on |dy| at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dy_td_max" valueReference="75" description="Landing limit on |dy| at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="20" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="dvz_td_max" valueReference="75" description="Landing limit on the relative sink speed at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dvz_td_max" valueReference="76" description="Landing limit on the relative sink speed at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="20" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="dvz_crash" valueReference="76" description="Sink speed at touchdown above which the touchdown is a crash" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dvz_crash" valueReference="77" description="Sink speed at touchdown above which the touchdown is a crash" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="dvxy_td_max" valueReference="77" description="Landing limit on the relative horizontal speed at touchdown" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dvxy_td_max" valueReference="78" description="Landing limit on the relative horizontal speed at touchdown" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="50" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="dt_internal" valueReference="78" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt_internal" valueReference="79" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.1" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -336,6 +339,7 @@
       <Unknown index="42" dependencies="" dependenciesKind=""/>
       <Unknown index="43" dependencies="" dependenciesKind=""/>
       <Unknown index="44" dependencies="" dependenciesKind=""/>
+      <Unknown index="45" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10"/>
@@ -373,6 +377,7 @@
       <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
+      <Unknown index="45"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

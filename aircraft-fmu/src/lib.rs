@@ -265,9 +265,13 @@ pub struct Aircraft {
     /// Carried by the ground vehicle since the touchdown: the aircraft's position in the platform's
     /// axes (along, across), m, and its height above the runway, m.
     carried: Option<[f64; 3]>,
-    /// Model time at which the ground vehicle's position inputs were last written, s: the car's
-    /// position at an internal step is extrapolated from it with the car's velocity.
+    /// Time at which the ground vehicle's position inputs hold, s (the input `t_g`, or the model
+    /// time of their last write): the car's position at an internal step is extrapolated from it
+    /// with the car's velocity.
     t_g_in: f64,
+    /// `t_g` was written since the last communication step began: a write of the car's position
+    /// keeps its stamp instead of taking the model time.
+    t_g_given: bool,
 }
 
 /// What the four RK4 stages of one internal step share: the airframe, the propeller, the held
@@ -477,7 +481,9 @@ impl Aircraft {
         let u = self.u;
         let (sn, cs) = u.psi_g.sin_cos();
         let x = &mut self.x;
-        let age0 = (t - self.t_g_in).max(0.0);
+        // Negative when the car's inputs hold at the end of the step (a Gauss-Seidel master that
+        // steps the car first): its position is then taken back to t.
+        let age0 = t - self.t_g_in;
         let off = *self.carried.get_or_insert_with(|| {
             let (ex, ey) = (
                 x[ix::PN] - (u.x_g + u.vx_g * age0),
@@ -485,9 +491,9 @@ impl Aircraft {
             );
             [cs * ex + sn * ey, -sn * ex + cs * ey, u.h_platform_g]
         });
-        // The car's position inputs are those of the communication point at t_g_in: carry the
+        // The car's position inputs hold at t_g_in: carry the
         // aircraft to the end of this internal step with the car's velocity.
-        let age = (t + dt - self.t_g_in).max(0.0);
+        let age = t + dt - self.t_g_in;
         let (xg, yg) = (u.x_g + u.vx_g * age, u.y_g + u.vy_g * age);
         x[ix::PN] = xg + cs * off[0] - sn * off[1];
         x[ix::PE] = yg + sn * off[0] + cs * off[1];
@@ -763,6 +769,8 @@ impl Model for Aircraft {
     fn begin_step(&mut self, _t: f64, _h: f64) {
         // The first internal step of every communication step records the applied effort.
         self.inputs_written = true;
+        // The next communication step's car position takes its stamp from a new `t_g` or its write.
+        self.t_g_given = false;
     }
 
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {

@@ -92,9 +92,11 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
             m.u.flare = v;
             m.mark_inputs();
         }));
-    // The ground vehicle's state (ground effect, capture). A write of the car's position also
-    // stamps the time, from which the carried aircraft extrapolates the car with its velocity
-    // inside a communication step.
+    // The ground vehicle's state (ground effect, capture). The car's position holds at `t_g` when
+    // that input is written in the communication step (the car's `t_state`), else at the time of the
+    // write; the carried aircraft extrapolates the car from it with the car's velocity. A Jacobi
+    // master hands over the car's state at t, a Gauss-Seidel master that steps the car first its
+    // state at t + h: only the car's own time stamp tells the two apart.
     type Get = fn(&Aircraft) -> f64;
     type Set = fn(&mut Aircraft, f64);
     let ground: [(&'static str, &'static str, &'static str, Get, Set); 7] = [
@@ -119,7 +121,9 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
             |m| m.u.x_g,
             |m, v| {
                 m.u.x_g = v;
-                m.t_g_in = m.t;
+                if !m.t_g_given {
+                    m.t_g_in = m.t;
+                }
             },
         ),
         (
@@ -129,7 +133,9 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
             |m| m.u.y_g,
             |m, v| {
                 m.u.y_g = v;
-                m.t_g_in = m.t;
+                if !m.t_g_given {
+                    m.t_g_in = m.t;
+                }
             },
         ),
         (
@@ -157,6 +163,19 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     for (name, desc, unit, get, set) in ground {
         t.input(name, desc, (get, set)).unit(unit);
     }
+    t.input(
+        "t_g",
+        "Ground vehicle: time at which x_g and y_g hold (its t_state); when not written in a \
+        communication step, the time of the write",
+        (
+            |m| m.t_g_in,
+            |m, v| {
+                m.t_g_in = v;
+                m.t_g_given = true;
+            },
+        ),
+    )
+    .unit("s");
     for (i, (name, desc)) in [
         (
             "wind_car_x",

@@ -10,7 +10,7 @@ from 200 m to about 60 m and the TDPA is active), recorded at every step.
   the 4000 points, and the FMUs see it (channel sampling, gust). Tolerance 1e-9 (m, m/s); measured
   2.4e-12 m (aircraft.x), 1.1e-13 m/s (tdpa_g.V_k_des).
 - our Gauss-Seidel default (the SSD's stepping order: TDPAs, links, vehicles) vs libcosim: Jacobi
-  also lags the forward connections (TDPA -> vehicle, aircraft -> ugv), so each command acts one
+  also lags the forward connections (TDPA -> vehicle, ugv -> aircraft), so each command acts one
   step later. That is an O(h) difference: positions within the distance a vehicle travels in one
   step (V h = 20 m/s * 0.01 s = 0.2 m; measured 0.023 m, ugv.x) and halving h halves it.
 - FMPy `simulate_ssp` (10 s) vs our Jacobi: FMPy labels a row with the start of its step (shift by

@@ -12,7 +12,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use landing_master::{Options, Series, Simulation, System};
+use landing_master::{Algorithm, Options, Series, Simulation, System};
 
 /// Rounding allowance of the passivity margin: the PC's trigger threshold eps (1e-6 J).
 const MARGIN_TOL: f64 = 1e-6;
@@ -563,11 +563,11 @@ fn fig11_report(runs: &[Run]) -> String {
 /// (successive peaks of |y_rel| after 12 s increase, the last at least 1.5 times the first); after the
 /// switch-on each 15 s window's peak |y_rel| is at most 0.7 times the previous window's until it is
 /// below 0.3 m, and over [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Not met (README): the
-/// peaks before 30 s are 1.98, 4.06, 9.98, 8.89, 2.91, 10.48 m (not monotone: the saturated lateral
-/// command bounds the cycle), the switch-on leaves 8.3 m in [30, 45) s and a residual cycle of
-/// 0.57 m (x) / 0.85 m (y) over [75, 90) s.
+/// peaks before 30 s are 1.98, 4.05, 9.97, 8.89, 2.91, 10.48 m (not monotone: the saturated lateral
+/// command bounds the cycle), the switch-on leaves 8.32 m in [30, 45) s and a residual cycle of
+/// 0.37 m (x) / 0.85 m (y) over [75, 90) s.
 #[test]
-#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.98, 4.06, 9.98, 8.89, 2.91, 10.48 m), residual 0.57 / 0.85 m over [75, 90) s after the switch-on (README)"]
+#[ignore = "R7 not met: growth before 30 s not monotone (peaks 1.98, 4.05, 9.97, 8.89, 2.91, 10.48 m), residual 0.37 / 0.85 m over [75, 90) s after the switch-on (README)"]
 fn fig11_grows_then_converges_after_switch_on() {
     let runs = fig11_runs();
     let rep = fig11_report(runs);
@@ -591,7 +591,7 @@ fn fig11_grows_then_converges_after_switch_on() {
 
 /// R7 as `docs/reproduction-targets.md` states it, and R8, in Fig. 11: with the default 2-D port the
 /// peak in [20, 30) s exceeds the one in [5, 15) s (growth), |x_rel| and |y_rel| stay below 1 m over
-/// [75, 90) s (measured 0.57 / 0.85 m); from the switch-on epoch on, the applied-quantity margin of
+/// [75, 90) s (measured 0.37 / 0.85 m); from the switch-on epoch on, the applied-quantity margin of
 /// both ports never goes below -eps, with either port (the scalar port is reported beside the
 /// default).
 #[test]
@@ -722,9 +722,22 @@ fn still_air_every_run_succeeds_and_the_descent_takes_at_most_11_s() {
 
 /// Touchdown target 4 (contact and capture): after a touchdown within the limits the aircraft is
 /// carried by the platform: for 10 s its position relative to the platform centre and its height stay
-/// those of the touchdown while the car drives on.
+/// those of the touchdown while the car drives on. In the system's Gauss-Seidel order the aircraft
+/// receives the car's state of the step's end, in Jacobi that of its start; the car's `t_state` tells
+/// the aircraft which (without it, in the Gauss-Seidel order, the offset drifted by the change of the
+/// car's speed times the step).
 #[test]
 fn a_landed_aircraft_is_carried_on_the_platform_for_10_s() {
+    carried_for_10_s(Algorithm::GaussSeidel);
+}
+
+/// The same as a Jacobi master (libcosim, FMPy) steps it.
+#[test]
+fn a_landed_aircraft_is_carried_on_the_platform_for_10_s_in_jacobi() {
+    carried_for_10_s(Algorithm::Jacobi);
+}
+
+fn carried_for_10_s(algorithm: Algorithm) {
     let sys = system();
     let mut sets = delay_sets(0.5, true);
     sets.push("aircraft.turbulence=0".into());
@@ -732,6 +745,7 @@ fn a_landed_aircraft_is_carried_on_the_platform_for_10_s() {
         sys,
         Options {
             stop_time: Some(70.0),
+            algorithm,
             ssv_files: vec![ssv("fig9.ssv")],
             sets,
             record: [

@@ -290,6 +290,14 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
     )
     .unit("s")
     .discrete();
+    t.output(
+        "t_state",
+        "Time at which the outputs hold (this FMU's current time): an importer stepping the vehicles \
+        in sequence hands the car's state of the step's end to the aircraft, which extrapolates from \
+        this time rather than from the time of the write",
+        |m| m.t_now,
+    )
+    .unit("s");
 
     // ------------------------------------------------------------------ parameters
     t.parameter(
