@@ -28,7 +28,12 @@ link_ag.seed, link_ga.seed) are derived from a hash of its parameter record and 
 run can be repeated or retried exactly, and adding a grid value does not change the other runs.
 
 Resume: with `--resume` the runs whose run_id is already in the output CSV are skipped (the CSV is
-the manifest); rows are appended as runs finish. `--dry-run` only lists the runs.
+the manifest); rows are appended as runs finish. A run_id names only the run's parameters, so beside
+the CSV `<out>.fingerprint.json` records what else its rows depend on: a SHA-256 of the system's
+contents (the .ssp or every file of an SSP folder, archives by their members, so a new packaging of
+the same build matches), of the master binary and of each --ssv file, the --set overrides and the
+stop time. `--resume` refuses a CSV whose fingerprint differs or is missing, saying
+what changed, rather than mixing rows of two builds. `--dry-run` only lists the runs.
 
 Dask: `--dask tcp://scheduler:8786` sends the batches to an existing cluster; `--dask local:N` starts
 a LocalCluster of N single-threaded worker processes. The workers run the master binary and read the
@@ -46,6 +51,7 @@ import argparse
 import concurrent.futures as cf
 import csv
 import hashlib
+import io
 import itertools
 import json
 import math
@@ -53,6 +59,7 @@ import os
 import pathlib
 import sys
 import time
+import zipfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # also when loaded by path
 import landing_runs  # noqa: E402
@@ -222,6 +229,61 @@ def preflight(opts):
 
 def batches(runs, size):
     return [runs[i:i + size] for i in range(0, len(runs), size)]
+
+
+def _hash_into(h, name, data, named=True):
+    """Feed one file to `h`: a zip archive (.ssp, .fmu) by its members' names and contents, recursively,
+    so that the archive's timestamps (packaging writes new ones every time) do not count. `named`:
+    the name is part of the content (a member or a folder's file; not the system file's own name)."""
+    if named:
+        h.update(name.encode() + b"\0")
+    if name.endswith((".ssp", ".fmu")):
+        try:
+            with zipfile.ZipFile(io.BytesIO(data)) as z:
+                for m in sorted(z.namelist()):
+                    _hash_into(h, m, z.read(m))
+            return
+        except zipfile.BadZipFile:
+            pass  # not an archive after all: its bytes
+    h.update(len(data).to_bytes(8, "little") + data)
+
+
+def sha256_of(path):
+    """Content hash of a file or of a folder's files (relative paths and contents, sorted); archives
+    count by their members, not their bytes."""
+    path = pathlib.Path(path)
+    h = hashlib.sha256()
+    files = sorted(p for p in path.rglob("*") if p.is_file()) if path.is_dir() else [path]
+    for p in files:
+        _hash_into(h, str(p.relative_to(path)) if path.is_dir() else p.name, p.read_bytes(), path.is_dir())
+    return h.hexdigest()
+
+
+def fingerprint(opts):
+    """What a sweep's rows depend on besides their run_id (the run's parameters)."""
+    return {"system": sha256_of(opts["system"]), "master": sha256_of(opts["master"]),
+            "ssv": [sha256_of(f) for f in opts["ssv"]], "sets": list(opts["sets"]), "stop_time": opts["stop_time"]}
+
+
+def fingerprint_path(out):
+    return out.with_name(out.name + ".fingerprint.json")
+
+
+def resume_mismatch(out, want):
+    """Why the rows of `out` cannot be resumed with fingerprint `want`, or None."""
+    fp = fingerprint_path(out)
+    if not out.exists():
+        return None
+    try:
+        have = json.loads(fp.read_text())
+    except FileNotFoundError:
+        return f"{fp} is missing, so the rows of {out} cannot be told apart from another build's"
+    except (OSError, ValueError) as e:
+        return f"{fp} is unreadable ({e})"
+    changed = [k for k in want if have.get(k) != want[k]]
+    if changed:
+        return f"{out} was made with a different " + ", ".join(changed) + f" (see {fp})"
+    return None
 
 
 def read_done(path):
@@ -422,6 +484,9 @@ def main(argv=None):
     if why := preflight(opts):
         sys.exit("sweep: pre-flight check failed: " + "; ".join(why))
 
+    want = fingerprint(opts)
+    if a.resume and (why := resume_mismatch(a.out, want)):
+        sys.exit(f"sweep: --resume: {why}; remove it (and its fingerprint) or choose another --out")
     done = read_done(a.out) if a.resume else set()
     todo = [r for r in runs if r["run_id"] not in done]
     a.out.parent.mkdir(parents=True, exist_ok=True)
@@ -435,6 +500,7 @@ def main(argv=None):
             w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
             w.writeheader()
             w.writerows(rows)
+    fingerprint_path(a.out).write_text(json.dumps(want, indent=1) + "\n")
     t0 = time.perf_counter()
     with a.out.open("a" if append else "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")

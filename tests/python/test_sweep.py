@@ -7,10 +7,12 @@ import importlib.util
 import json
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
 import time
+import zipfile
 
 import pytest
 
@@ -66,6 +68,58 @@ def test_local_sweep_runs_resumes_and_reports_errors(tmp_path, capsys):
     assert sweep.main(["--grid", "link_ag.delay=-1", "--stop-time", "1", "--out", str(bad)]) == 1
     (r,) = rows(bad)
     assert r["status"] == "error" and r["outcome"] == "error" and "delay" in r["error"]
+
+
+def test_resume_refuses_rows_of_another_build_or_other_options(tmp_path, capsys):
+    """A run_id names only the run's parameters: resuming a CSV made with another system, master, --set
+    or stop time would mix two builds' rows, so --resume refuses it and says what differs; the rows stay."""
+    out = tmp_path / "r.csv"
+
+    def argv(out, stop="2", *extra):
+        return ["--grid", "delay=0.2", "--stop-time", stop, "--jobs", "1", "--out", str(out), "--no-progress",
+                *extra]
+
+    assert sweep.main(argv(out)) == 0
+    before = out.read_text()
+    fp = sweep.fingerprint_path(out)
+    good = fp.read_text()
+    assert json.loads(good)["sets"] == []
+    with pytest.raises(SystemExit, match="different sets"):
+        sweep.main(argv(out, "2", "--resume", "--set", "aircraft.turbulence=0"))
+    with pytest.raises(SystemExit, match="different stop_time"):
+        sweep.main(argv(out, "3", "--resume"))
+    # Another build of the system: a folder copy of it whose SSD then changes.
+    system = tmp_path / "landing"
+    shutil.copytree(ROOT / "fmus" / "landing", system)
+    other = tmp_path / "o.csv"
+    assert sweep.main(argv(other, "2", "--system", str(system))) == 0
+    ssd = system / "SystemStructure.ssd"
+    ssd.write_text(ssd.read_text().replace("<!--", "<!-- changed:", 1))
+    with pytest.raises(SystemExit, match="different system"):
+        sweep.main(argv(other, "2", "--system", str(system), "--resume"))
+    # A CSV without its fingerprint (an older sweep) is refused too, not guessed at.
+    fp.unlink()
+    with pytest.raises(SystemExit, match="fingerprint.json is missing"):
+        sweep.main(argv(out, "2", "--resume"))
+    assert out.read_text() == before, "a refused resume leaves the rows as they were"
+    # With its fingerprint back the same options resume, with nothing left to do.
+    fp.write_text(good)
+    capsys.readouterr()
+    assert sweep.main(argv(out, "2", "--resume")) == 0
+    assert "0 runs in" in capsys.readouterr().out
+
+
+def test_a_new_packaging_of_the_same_build_has_the_same_fingerprint(tmp_path):
+    """Archives count by their members: the same files zipped again with other timestamps match."""
+    a, b = tmp_path / "a.ssp", tmp_path / "b.ssp"
+    for p, when in [(a, (2020, 1, 1, 0, 0, 0)), (b, (2026, 12, 18, 12, 0, 0))]:
+        with zipfile.ZipFile(p, "w") as z:
+            z.writestr(zipfile.ZipInfo("SystemStructure.ssd", when), "<ssd/>")
+    assert a.read_bytes() != b.read_bytes()
+    assert sweep.sha256_of(a) == sweep.sha256_of(b)
+    with zipfile.ZipFile(b, "w") as z:
+        z.writestr("SystemStructure.ssd", "<ssd changed/>")
+    assert sweep.sha256_of(a) != sweep.sha256_of(b)
 
 
 def test_outcomes_of_landings_crashes_and_timeouts(tmp_path, capsys):
