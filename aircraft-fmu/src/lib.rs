@@ -265,13 +265,14 @@ pub struct Aircraft {
     /// Carried by the ground vehicle since the touchdown: the aircraft's position in the platform's
     /// axes (along, across), m, and its height above the runway, m.
     carried: Option<[f64; 3]>,
-    /// Time at which the ground vehicle's position inputs hold, s (the input `t_g`, or the model
-    /// time of their last write): the car's position at an internal step is extrapolated from it
-    /// with the car's velocity.
+    /// Time at which the ground vehicle's position inputs hold, s (the input `t_g` when written in
+    /// the communication step, else the model time of their last write): the car's position at an
+    /// internal step is extrapolated from it with the car's velocity.
     t_g_in: f64,
-    /// `t_g` was written since the last communication step began: a write of the car's position
-    /// keeps its stamp instead of taking the model time.
-    t_g_given: bool,
+    /// The input `t_g`, the car's `t_state` (fmi2_export::stamp).
+    t_g: fmi2_export::stamp::InputStamp,
+    /// A refused time stamp of this communication step: its first internal step fails with it.
+    stamp_error: Option<String>,
 }
 
 /// What the four RK4 stages of one internal step share: the airframe, the propeller, the held
@@ -766,16 +767,24 @@ impl Model for Aircraft {
         self.p.dt_internal
     }
 
-    fn begin_step(&mut self, _t: f64, _h: f64) {
+    fn begin_step(&mut self, t: f64, h: f64) {
         // The first internal step of every communication step records the applied effort.
         self.inputs_written = true;
-        // The next communication step's car position takes its stamp from a new `t_g` or its write.
-        self.t_g_given = false;
+        // The car's position holds at the car's own time when it is connected (`t_g`), else at the
+        // time of its write.
+        match self.t_g.take(t, h) {
+            Ok(Some(t_g)) => self.t_g_in = t_g,
+            Ok(None) => {}
+            Err(e) => self.stamp_error = Some(format!("input t_g: {e}")),
+        }
     }
 
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
         if !self.initialized {
             return Err(ModelError::new("step before initialization"));
+        }
+        if let Some(e) = self.stamp_error.take() {
+            return Err(ModelError::new(e));
         }
         if self.u.captured || self.carried.is_some() {
             return Ok(self.step_carried(t, dt));

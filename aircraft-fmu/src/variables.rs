@@ -96,7 +96,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     // that input is written in the communication step (the car's `t_state`), else at the time of the
     // write; the carried aircraft extrapolates the car from it with the car's velocity. A Jacobi
     // master hands over the car's state at t, a Gauss-Seidel master that steps the car first its
-    // state at t + h: only the car's own time stamp tells the two apart.
+    // state at t + h: only the car's own time stamp tells the two apart (fmi2_export::stamp).
     type Get = fn(&Aircraft) -> f64;
     type Set = fn(&mut Aircraft, f64);
     let ground: [(&'static str, &'static str, &'static str, Get, Set); 7] = [
@@ -121,9 +121,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
             |m| m.u.x_g,
             |m, v| {
                 m.u.x_g = v;
-                if !m.t_g_given {
-                    m.t_g_in = m.t;
-                }
+                m.t_g_in = m.t;
             },
         ),
         (
@@ -133,9 +131,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
             |m| m.u.y_g,
             |m, v| {
                 m.u.y_g = v;
-                if !m.t_g_given {
-                    m.t_g_in = m.t;
-                }
+                m.t_g_in = m.t;
             },
         ),
         (
@@ -165,15 +161,9 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     }
     t.input(
         "t_g",
-        "Ground vehicle: time at which x_g and y_g hold (its t_state); when not written in a \
-        communication step, the time of the write",
-        (
-            |m| m.t_g_in,
-            |m, v| {
-                m.t_g_in = v;
-                m.t_g_given = true;
-            },
-        ),
+        "Ground vehicle: time at which x_g and y_g hold (its t_state), within one communication \
+        step of the model time; when not written in a communication step, the time of the write",
+        (|m| m.t_g.value, |m, v| m.t_g.set(v)),
     )
     .unit("s");
     for (i, (name, desc)) in [
@@ -379,6 +369,13 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "Carried by the platform since the touchdown (the input captured became true)",
         |m| m.carried.is_some(),
     );
+    t.output(
+        "t_state",
+        "Time at which the outputs hold (this FMU's current time): the ground vehicle extrapolates \
+        the aircraft's position from it (its input t_a), whichever vehicle an importer steps first",
+        |m| m.t,
+    )
+    .unit("s");
     t.output(
         "ge_k_lift",
         "Ground-effect factor on the linear lift in the last step (1 in free air)",

@@ -23,6 +23,7 @@ pub mod log_category;
 pub mod model;
 pub mod package;
 pub mod rng;
+pub mod stamp;
 pub mod state_machine;
 #[cfg(feature = "testing")]
 pub mod testing;

@@ -2,12 +2,13 @@
 //! verdict judges) is the geometry of the two vehicles at the same instant, in the packaged system's
 //! own stepping order and in a Jacobi master.
 //!
-//! The ground vehicle takes its aircraft inputs as the aircraft's state at the communication point
-//! and extrapolates them over its step with the aircraft's velocity. Stepped after the aircraft in a
-//! Gauss-Seidel order, it would receive the state at the end of the step instead and count the step
-//! twice: the aircraft would appear V h = 0.2 m further along (20 m/s, 10 ms), and the touchdown would
-//! be detected one step early. The system's stepping order therefore steps the ground vehicle before
-//! the aircraft (README, "The landing system and the master").
+//! The ground vehicle extrapolates its aircraft inputs over its step with the aircraft's velocity,
+//! from the time they hold. Stepped after the aircraft in a Gauss-Seidel order, it receives the state
+//! at the end of the step; taken as the state at the communication point, the step would count twice:
+//! the aircraft would appear V h = 0.2 m further along (20 m/s, 10 ms) and the touchdown would be
+//! detected one step early. The aircraft's `t_state`, connected to the ground vehicle's `t_a`, says
+//! which; the system's own order steps the ground vehicle first anyway (README, "The landing system
+//! and the master").
 
 use landing_master::{Algorithm, Options, Simulation, System};
 
@@ -22,7 +23,7 @@ fn system() -> System {
 
 /// Largest |reported - geometric| of dx, dy and h_rel over the default landing in light turbulence,
 /// up to the step before the touchdown.
-fn largest_error(algorithm: Algorithm) -> [f64; 3] {
+fn largest_error(algorithm: Algorithm, order: Option<&[&str]>) -> [f64; 3] {
     let sys = system();
     let names = [
         "ugv.x",
@@ -41,6 +42,7 @@ fn largest_error(algorithm: Algorithm) -> [f64; 3] {
         Options {
             stop_time: Some(60.0),
             algorithm,
+            order: order.map(|o| o.iter().map(|s| s.to_string()).collect()),
             ssv_files: vec![conformance::root().join("fmus/landing/fig9.ssv")],
             stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
             record: names.iter().map(|s| s.to_string()).collect(),
@@ -80,12 +82,23 @@ fn largest_error(algorithm: Algorithm) -> [f64; 3] {
 
 #[test]
 fn gauss_seidel_in_the_system_s_order_reports_the_same_instant_s_geometry() {
-    let e = largest_error(Algorithm::GaussSeidel);
+    let e = largest_error(Algorithm::GaussSeidel, None);
+    assert!(e.iter().all(|v| *v < TOL), "dx, dy, h_rel errors {e:?} m");
+}
+
+/// The aircraft stepped before the ground vehicle (what an importer that follows the SSD's element
+/// order does): the ground vehicle then receives the aircraft's state of the step's end, stamped
+/// with the aircraft's `t_state`, and reports the same geometry (0.247 m off in `ugv.dx` before the
+/// stamp existed).
+#[test]
+fn gauss_seidel_with_the_aircraft_first_reports_the_same_instant_s_geometry() {
+    let order = ["tdpa_a", "tdpa_g", "link_ag", "link_ga", "aircraft", "ugv"];
+    let e = largest_error(Algorithm::GaussSeidel, Some(&order));
     assert!(e.iter().all(|v| *v < TOL), "dx, dy, h_rel errors {e:?} m");
 }
 
 #[test]
 fn jacobi_reports_the_same_instant_s_geometry() {
-    let e = largest_error(Algorithm::Jacobi);
+    let e = largest_error(Algorithm::Jacobi, None);
     assert!(e.iter().all(|v| *v < TOL), "dx, dy, h_rel errors {e:?} m");
 }

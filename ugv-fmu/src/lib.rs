@@ -95,6 +95,13 @@ pub struct Ugv {
     /// Aircraft state at `t_sample`; propagated with its own velocity in between samples.
     ac_sample: Aircraft,
     t_sample: f64,
+    /// The input `t_a`, the aircraft's `t_state` (fmi2_export::stamp).
+    t_a: fmi2_export::stamp::InputStamp,
+    /// An aircraft input was written since the last communication step began (a `t_a` then retimes
+    /// the sample).
+    ac_written: bool,
+    /// A refused time stamp of this communication step: its first sub-step fails with it.
+    stamp_error: Option<String>,
     /// The next sub-step is the first one of a communication step (set by `begin_step`, and by any
     /// input write) and records `f_est_applied`.
     inputs_new: bool,
@@ -275,6 +282,7 @@ fn aircraft_input(
                 m.rebase_sample();
                 put(&mut m.u.ac, v);
                 put(&mut m.ac_sample, v);
+                m.ac_written = true;
             },
         ),
     )
@@ -309,11 +317,23 @@ impl Model for Ugv {
         self.p.dt_internal
     }
 
-    fn begin_step(&mut self, _t: f64, _h: f64) {
+    fn begin_step(&mut self, t: f64, h: f64) {
         self.inputs_new = true;
+        // The aircraft's inputs written for this step hold at the aircraft's own time when it is
+        // connected (`t_a`: t + h from a Gauss-Seidel master that stepped the aircraft first, t from
+        // a Jacobi one), else at the time of their write.
+        match self.t_a.take(t, h) {
+            Ok(Some(t_a)) if std::mem::take(&mut self.ac_written) => self.t_sample = t_a,
+            Ok(_) => {}
+            Err(e) => self.stamp_error = Some(format!("input t_a: {e}")),
+        }
+        self.ac_written = false;
     }
 
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
+        if let Some(e) = self.stamp_error.take() {
+            return Err(ModelError::new(e));
+        }
         let p = self.p;
         let v = self.lon.v;
         let chi = self.course();

@@ -86,6 +86,13 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
         |a| a.vy,
         |a, v| a.vy = v,
     );
+    t.input(
+        "t_a",
+        "Aircraft: time at which x_a, y_a and h_a hold (its t_state), within one communication step \
+        of the model time; when not written in a communication step, the time of the write",
+        (|m| m.t_a.value, |m, v| m.t_a.set(v)),
+    )
+    .unit("s");
 
     // ------------------------------------------------------------------ outputs
     t.output(
