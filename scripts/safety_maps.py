@@ -20,7 +20,9 @@ The study (defaults: 1,000 runs):
 A run lands when the ground vehicle's verdict is `landed` (a touchdown within every limit) within 150 s,
 whatever the number of retries; each cell shows the landed fraction k/n, and the figure its Wilson
 score interval (95 %). Every seed is derived from a hash of the run's parameters (scripts/sweep.py),
-so a rerun gives the same rows and `--resume` (always on) continues an interrupted study.
+so a rerun gives the same rows and `--resume` (always on) continues an interrupted study. Rows of
+another build or other options are refused (scripts/sweep.py, the fingerprint); `--fresh` removes
+the study's rows first.
 
 Outputs: `<out>/delay_loss.csv`, `<out>/delay_turbulence*.csv` (one row per run), and in `<docs>`:
 `figures/safety_delay_loss.png`, `figures/safety_delay_turbulence.png`, `figures/landing_times.png`
@@ -246,12 +248,18 @@ def main(argv=None):
     ap.add_argument("--docs", type=pathlib.Path, default=ROOT / "docs")
     ap.add_argument("--quick", action="store_true", help="a 2 x 2 x 2 study, one replicate, no docs")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--fresh", action="store_true",
+                    help="remove the study's rows in --out first (a resume refuses rows of another build)")
     a = ap.parse_args(argv)
     if a.seeds_loss < 1 or a.seeds_turbulence < 1:
         ap.error("--seeds-loss and --seeds-turbulence must be >= 1")
     seeds = (1, 1) if a.quick else (a.seeds_loss, a.seeds_turbulence)
     plan = study_plan(*seeds, quick=a.quick)
     a.out.mkdir(parents=True, exist_ok=True)
+    if a.fresh:
+        for name, *_ in plan:
+            for f in (a.out / f"{name}.csv", sweep.fingerprint_path(a.out / f"{name}.csv")):
+                f.unlink(missing_ok=True)
     t0 = time.perf_counter()
     failed = 0
     resumed = sum(len(read_rows(a.out / f"{name}.csv")) for name, *_ in plan if (a.out / f"{name}.csv").exists())

@@ -30,8 +30,8 @@ run can be repeated or retried exactly, and adding a grid value does not change 
 Resume: with `--resume` the runs whose run_id is already in the output CSV are skipped (the CSV is
 the manifest); rows are appended as runs finish. A run_id names only the run's parameters, so beside
 the CSV `<out>.fingerprint.json` records what else its rows depend on: a SHA-256 of the system's
-contents (the .ssp or every file of an SSP folder, archives by their members, so a new packaging of
-the same build matches), of the master binary and of each --ssv file, the --set overrides and the
+contents (the .ssp or every file of an SSP folder, archives by their members without an FMU's
+documentation/, so a new packaging of the same build matches), of the master binary and of each --ssv file, the --set overrides and the
 stop time. `--resume` refuses a CSV whose fingerprint differs or is missing, saying
 what changed, rather than mixing rows of two builds. `--dry-run` only lists the runs.
 
@@ -233,14 +233,16 @@ def batches(runs, size):
 
 def _hash_into(h, name, data, named=True):
     """Feed one file to `h`: a zip archive (.ssp, .fmu) by its members' names and contents, recursively,
-    so that the archive's timestamps (packaging writes new ones every time) do not count. `named`:
-    the name is part of the content (a member or a folder's file; not the system file's own name)."""
+    so that the archive's timestamps (packaging writes new ones every time) and an FMU's documentation
+    do not count. `named`: the name is part of the content (a member or a folder's file; not the
+    system file's own name)."""
     if named:
         h.update(name.encode() + b"\0")
     if name.endswith((".ssp", ".fmu")):
         try:
             with zipfile.ZipFile(io.BytesIO(data)) as z:
-                for m in sorted(z.namelist()):
+                # An FMU's documentation/ (its README as HTML) does not change a run.
+                for m in sorted(n for n in z.namelist() if not n.startswith("documentation/")):
                     _hash_into(h, m, z.read(m))
             return
         except zipfile.BadZipFile:
@@ -280,6 +282,8 @@ def resume_mismatch(out, want):
         return f"{fp} is missing, so the rows of {out} cannot be told apart from another build's"
     except (OSError, ValueError) as e:
         return f"{fp} is unreadable ({e})"
+    if not isinstance(have, dict):
+        return f"{fp} is not a fingerprint (a JSON object)"
     changed = [k for k in want if have.get(k) != want[k]]
     if changed:
         return f"{out} was made with a different " + ", ".join(changed) + f" (see {fp})"

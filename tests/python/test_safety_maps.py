@@ -64,3 +64,16 @@ def test_quick_study_end_to_end(tmp_path):
     # TDPA on at 0.1 s, light turbulence, no loss: the reference landing.
     (ref,) = [r for r in loss if r["delay"] == "0.1" and r["loss"] == "0" and r["tdpa_on"] == "true"]
     assert ref["outcome"] == "landed"
+
+
+def test_a_study_of_another_build_is_refused_and_fresh_starts_over(tmp_path):
+    """The study always resumes; rows whose fingerprint differs stop it with the reason, and --fresh
+    removes them and runs the study again."""
+    assert maps.main(["--quick", "--out", str(tmp_path), "--no-progress"]) == 0
+    fp = tmp_path / "delay_loss.csv.fingerprint.json"
+    fp.write_text(fp.read_text().replace('"stop_time"', '"stop_time_of_another_build"'))
+    with pytest.raises(SystemExit, match="different stop_time"):
+        maps.main(["--quick", "--out", str(tmp_path), "--no-progress"])
+    assert maps.main(["--quick", "--out", str(tmp_path), "--no-progress", "--fresh"]) == 0
+    with open(tmp_path / "delay_loss.csv") as f:
+        assert len(list(csv.DictReader(f))) == 8
