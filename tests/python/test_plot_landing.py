@@ -41,22 +41,23 @@ def test_default_landing_title_verdict_and_png(tmp_path):
     col = plot_landing.read_csv(csv)
     assert plot_landing.title(col) == "Landing: 0.5 s one-way delay, TDPA on, turbulence none (seed 1)"
     t_td, text = plot_landing.verdict(col)
-    assert t_td == pytest.approx(43.47, abs=0.01)
-    assert text.startswith("touchdown at t = 43.47 s, within limits: |dx| 0.148 <= ")
+    assert t_td == pytest.approx(43.48, abs=0.01)
+    assert text.startswith("touchdown at t = 43.48 s, within limits: |dx| 0.0539 <= ")
     png = tmp_path / "landing.png"
     plot_landing.main(str(csv), str(png))
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_a_failed_limit_is_named_and_the_parameters_are_in_the_title(tmp_path):
-    csv = landing(tmp_path, "ugv.dx_td_max=0.1", "aircraft.turbulence=1", "aircraft.turb_seed=7",
+    # A 1 cm window: this touchdown is 0.022 m from the centre along the car.
+    csv = landing(tmp_path, "ugv.dx_td_max=0.01", "aircraft.turbulence=1", "aircraft.turb_seed=7",
                   "link_ga.delay=0.4")
     col = plot_landing.read_csv(csv)
     assert plot_landing.title(col) == (
         "Landing: one-way delays 0.5 s (air to ground), 0.4 s (ground to air), TDPA on, "
         "turbulence light (seed 7)")
     _, text = plot_landing.verdict(col)
-    assert re.fullmatch(r"touchdown at t = [0-9.]+ s, outside the landing limits: \|dx\| [0-9.]+ > 0.1 m", text), text
+    assert re.fullmatch(r"touchdown at t = [0-9.]+ s, outside the landing limits: \|dx\| [0-9.]+ > 0.01 m", text), text
 
 
 def test_missing_columns_are_a_clear_error(tmp_path):

@@ -679,13 +679,13 @@ fn wilson_interval_matches_a_hand_value() {
 
 /// Touchdown target 2: the study of `scripts/touchdown_study.py` (207 runs, seeds 1001-1023 that no
 /// other test uses, delays 0.1-0.9 s in turn, light turbulence, TDPA on): the Wilson 95 % lower bound
-/// of the success rate is at least 0.90. Not met: with the aircraft's 5 ms internal step 178 of 207
-/// succeed (0.860, interval 0.806-0.901): 20 touch down outside the limits (most on the sink, up to
-/// 0.73 m/s) and 9 need a second retry. With the 1 ms step (`dt_internal = dt_autopilot = 1 ms`) 190 of
+/// of the success rate is at least 0.90. Not met: with the aircraft's 5 ms internal step 177 of 207
+/// succeed (0.855, interval 0.801-0.897): 20 touch down outside the limits (19 on the sink, up to
+/// 0.73 m/s) and 10 need a second retry. With the 1 ms step (`dt_internal = dt_autopilot = 1 ms`) 190 of
 /// 207 (0.918, interval 0.872-0.948; docs/touchdown_study.md); the autopilot rate alone (1 ms step,
 /// 5 ms autopilot) also gives 190.
 #[test]
-#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90) with the 5 ms internal step (190 of 207, 0.872, with the 1 ms step): touchdowns outside the limits, mostly on the sink (docs/touchdown_study.md)"]
+#[ignore = "not met: 177 of 207 succeed, Wilson 95 % lower bound 0.801 (< 0.90) with the 5 ms internal step (190 of 207, 0.872, with the 1 ms step): touchdowns outside the limits, mostly on the sink (docs/touchdown_study.md)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_cell(1001..=1023);
     let n = runs.iter().filter(|r| success(r)).count();
