@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{a7c46a9d-b447-85a9-baaa-092f5918d626}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{e7319f6d-29d0-8e48-8747-7cb881800646}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -109,7 +109,7 @@
     <ScalarVariable name="psi_g" valueReference="12" description="Ground vehicle: heading of the platform (capture)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_g" valueReference="13" description="Ground vehicle: time at which x_g and y_g hold (its t_state), within one communication step of the model time; when not written in a communication step, the time of the write" causality="input" variability="continuous">
+    <ScalarVariable name="t_g" valueReference="13" description="Ground vehicle: time at which x_g and y_g hold (its t_state); when not written in a communication step, or more than one step from the model time (ignored, with a warning), the time of the write" causality="input" variability="continuous">
       <Real unit="s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wind_car_x" valueReference="14" description="The ground vehicle&apos;s flow field at the aircraft, along the runway (added to the wind)" causality="input" variability="continuous">

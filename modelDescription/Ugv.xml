@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{13bedfcb-033f-826a-883b-3f734d492721}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Ugv" guid="{ddae9e13-5c69-87b9-9604-f1ff530fdf2f}" description="Car with roof landing platform: road-load longitudinal and kinematic single-track lateral model, PI speed and P course control, model-based force estimate, touchdown verdict" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Ugv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -88,7 +88,7 @@
     <ScalarVariable name="vy_a" valueReference="8" description="Aircraft true lateral velocity" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_a" valueReference="9" description="Aircraft: time at which x_a, y_a and h_a hold (its t_state), within one communication step of the model time; when not written in a communication step, the time of the write" causality="input" variability="continuous">
+    <ScalarVariable name="t_a" valueReference="9" description="Aircraft: time at which x_a, y_a and h_a hold (its t_state); when not written in a communication step, or more than one step from the model time (ignored, with a warning), the time of the write" causality="input" variability="continuous">
       <Real unit="s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="10" description="Platform centre (car centre of gravity) along the runway" causality="output" variability="continuous" initial="calculated">

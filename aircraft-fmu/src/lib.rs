@@ -271,8 +271,10 @@ pub struct Aircraft {
     t_g_in: f64,
     /// The input `t_g`, the car's `t_state` (fmi2_export::stamp).
     t_g: fmi2_export::stamp::InputStamp,
-    /// A refused time stamp of this communication step: its first internal step fails with it.
-    stamp_error: Option<String>,
+    /// An ignored time stamp of this communication step, for the layer's warning; once per instance
+    /// (`stamp_warned`), so that a host holding an unconnected input at 0 is told once, not every step.
+    stamp_warning: Option<String>,
+    stamp_warned: bool,
 }
 
 /// What the four RK4 stages of one internal step share: the airframe, the propeller, the held
@@ -775,16 +777,19 @@ impl Model for Aircraft {
         match self.t_g.take(t, h) {
             Ok(Some(t_g)) => self.t_g_in = t_g,
             Ok(None) => {}
-            Err(e) => self.stamp_error = Some(format!("input t_g: {e}")),
+            Err(e) => {
+                if !std::mem::replace(&mut self.stamp_warned, true) {
+                    self.stamp_warning = Some(format!(
+                        "input t_g ignored, its inputs taken at the time of their write (warned once): {e}"
+                    ));
+                }
+            }
         }
     }
 
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
         if !self.initialized {
             return Err(ModelError::new("step before initialization"));
-        }
-        if let Some(e) = self.stamp_error.take() {
-            return Err(ModelError::new(e));
         }
         if self.u.captured || self.carried.is_some() {
             return Ok(self.step_carried(t, dt));
@@ -888,6 +893,10 @@ impl Model for Aircraft {
             )));
         }
         Ok(StepOutcome::Continue)
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.stamp_warning.take()
     }
 
     fn end_step(&mut self, _t: f64) {

@@ -161,8 +161,9 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     }
     t.input(
         "t_g",
-        "Ground vehicle: time at which x_g and y_g hold (its t_state), within one communication \
-        step of the model time; when not written in a communication step, the time of the write",
+        "Ground vehicle: time at which x_g and y_g hold (its t_state); when not written in a \
+        communication step, or more than one step from the model time (ignored, with a warning), the \
+        time of the write",
         (|m| m.t_g.value, |m, v| m.t_g.set(v)),
     )
     .unit("s");

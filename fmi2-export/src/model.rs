@@ -89,6 +89,13 @@ pub trait Model:
     /// brings them to the present instant here). Default: nothing to do.
     fn end_step(&mut self, _t: f64) {}
 
+    /// A warning of the communication step just completed (an input the model ignored, say), taken
+    /// by the layer after `end_step`: `fmi2DoStep` logs it and returns `fmi2Warning`; the step's
+    /// results stand. Default: none.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
+
     /// The invariants of an initialized model that the variable table cannot state (relations of
     /// parameters, internal states), checked when a serialized state is restored. The layer has
     /// already checked every table value (finite, in range). Default: none.

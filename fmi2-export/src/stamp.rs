@@ -5,7 +5,9 @@
 //! value the FMU extrapolates over its step (a position, with its velocity) needs to know which, so
 //! its source publishes its own time and the FMU takes it as the sample's time stamp. Without a
 //! stamp the FMU takes the value as holding at the communication point (the FMI 2.0 meaning of an
-//! input set before `fmi2DoStep(t, h)`).
+//! input set before `fmi2DoStep(t, h)`). A stamp more than one step from the model time is no time
+//! a master can give a sample of this step (a host that holds an unconnected input at 0, or a wrong
+//! connection): the FMU ignores it, with a warning (`Model::take_warning`).
 
 use serde::{Deserialize, Serialize};
 
@@ -25,9 +27,9 @@ impl InputStamp {
     }
 
     /// At the start of the communication step [t, t + h]: the stamp written since the previous one
-    /// began, if any; it must lie within one step of t (the two masters' cases are t and t + h),
-    /// else the connection is wrong and extrapolating from it would move the sample by its
-    /// velocity times the difference.
+    /// began, if any; it must lie within one step of t (the two masters' cases are t and t + h).
+    /// Err: it does not, and extrapolating from it would move the sample by its velocity times the
+    /// difference (the caller ignores it and says so).
     pub fn take(&mut self, t: f64, h: f64) -> Result<Option<f64>, String> {
         if !std::mem::take(&mut self.given) {
             return Ok(None);
@@ -35,8 +37,8 @@ impl InputStamp {
         let tol = 1e-9 * (1.0 + t.abs() + h);
         if (self.value - t).abs() > h + tol {
             return Err(format!(
-                "time stamp {} s is not within one communication step (h = {h} s) of the model time {t} s: \
-                 connect it to the time output of the FMU whose outputs it stamps, or leave it unconnected",
+                "time stamp {} s is not within one communication step (h = {h} s) of the model time {t} s \
+                 (connect it to the time output of the FMU whose outputs it stamps, or leave it unconnected)",
                 self.value
             ));
         }

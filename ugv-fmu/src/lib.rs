@@ -100,8 +100,10 @@ pub struct Ugv {
     /// An aircraft input was written since the last communication step began (a `t_a` then retimes
     /// the sample).
     ac_written: bool,
-    /// A refused time stamp of this communication step: its first sub-step fails with it.
-    stamp_error: Option<String>,
+    /// An ignored time stamp of this communication step, for the layer's warning; once per instance
+    /// (`stamp_warned`), so that a host holding an unconnected input at 0 is told once, not every step.
+    stamp_warning: Option<String>,
+    stamp_warned: bool,
     /// The next sub-step is the first one of a communication step (set by `begin_step`, and by any
     /// input write) and records `f_est_applied`.
     inputs_new: bool,
@@ -325,15 +327,18 @@ impl Model for Ugv {
         match self.t_a.take(t, h) {
             Ok(Some(t_a)) if std::mem::take(&mut self.ac_written) => self.t_sample = t_a,
             Ok(_) => {}
-            Err(e) => self.stamp_error = Some(format!("input t_a: {e}")),
+            Err(e) => {
+                if !std::mem::replace(&mut self.stamp_warned, true) {
+                    self.stamp_warning = Some(format!(
+                        "input t_a ignored, its inputs taken at the time of their write (warned once): {e}"
+                    ));
+                }
+            }
         }
         self.ac_written = false;
     }
 
     fn step(&mut self, t: f64, dt: f64) -> Result<StepOutcome, ModelError> {
-        if let Some(e) = self.stamp_error.take() {
-            return Err(ModelError::new(e));
-        }
         let p = self.p;
         let v = self.lon.v;
         let chi = self.course();
@@ -365,6 +370,10 @@ impl Model for Ugv {
     /// value the sub-step used, so they are the bits an update after every sub-step gave): nothing
     /// within a step reads them, and computing them after each of the ten 1 ms sub-steps was about
     /// half of the model's cost (13 trigonometric calls each).
+    fn take_warning(&mut self) -> Option<String> {
+        self.stamp_warning.take()
+    }
+
     fn end_step(&mut self, _t: f64) {
         self.update_outputs(self.t_now);
     }

@@ -88,8 +88,9 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
     );
     t.input(
         "t_a",
-        "Aircraft: time at which x_a, y_a and h_a hold (its t_state), within one communication step \
-        of the model time; when not written in a communication step, the time of the write",
+        "Aircraft: time at which x_a, y_a and h_a hold (its t_state); when not written in a \
+        communication step, or more than one step from the model time (ignored, with a warning), the \
+        time of the write",
         (|m| m.t_a.value, |m, v| m.t_a.set(v)),
     )
     .unit("s");

@@ -1,7 +1,7 @@
 //! The aircraft inputs' time stamp `t_a`: the relative state is the geometry of one instant whether a
 //! master hands over the aircraft's state of the step's start (Jacobi, or Gauss-Seidel with the ground
 //! vehicle first) or of its end (Gauss-Seidel with the aircraft first), and a stamp that is not within
-//! one step of the model time is an error, not a silent shift of the aircraft.
+//! one step of the model time is ignored with a warning, not a silent shift of the aircraft.
 //!
 //! The car drives straight at 20 m/s from x = 0; the aircraft flies 5 m behind it at the same speed,
 //! 20 m up, so `dx` (platform minus aircraft) is 5 m at every instant.
@@ -58,24 +58,32 @@ fn the_stamp_tells_the_step_s_start_from_its_end() {
 }
 
 #[test]
-fn a_stamp_far_from_the_model_time_is_an_error() {
+fn a_stamp_far_from_the_model_time_is_ignored_with_one_warning() {
+    // A host that holds the unconnected input at 0 (its start value) while time runs on.
     let mut inst: Instance<Ugv> = instance(&aircraft(0.0));
-    common::step(&mut inst);
-    let t = inst.time();
-    for (name, v) in aircraft(t) {
-        inst.set(name, v);
+    let mut statuses = Vec::new();
+    for k in 0..100 {
+        let t = inst.time();
+        for (name, v) in aircraft(t) {
+            inst.set(name, v);
+        }
+        inst.set("t_a", 0.0);
+        statuses.push(inst.do_step(t, H));
+        // (At t = h the stamp 0 is still a possible one and is taken.)
+        if k >= 2 {
+            assert!(
+                (inst.get("dx") - 5.0).abs() < 1e-9,
+                "the stamp is ignored at {t}"
+            );
+        }
     }
-    inst.set("t_a", 0.0); // one step behind the model time: within the window
-    assert_eq!(inst.do_step(t, H), Status::Ok);
-    let t = inst.time();
-    for (name, v) in aircraft(t) {
-        inst.set(name, v);
-    }
-    inst.set("t_a", t - 1.0);
-    assert_eq!(inst.do_step(t, H), Status::Error);
+    // 0 is within one step of t at the first two steps, then ignored: one warning, then OK.
+    assert_eq!(statuses[..3], [Status::Ok, Status::Ok, Status::Warning]);
+    assert!(statuses[3..].iter().all(|s| *s == Status::Ok));
     let log = fmi2_export::testing::log_tail(&inst);
     assert!(
-        log.iter().any(|l| l.message.contains("input t_a")
+        log.iter().any(|l| l.status == Status::Warning
+            && l.message.contains("input t_a ignored")
             && l.message.contains("not within one communication step")),
         "{log:?}"
     );

@@ -215,6 +215,10 @@ impl<M: Model> Instance<M> {
             );
             return self.fail(Status::Error, &msg);
         }
+        if let Some(w) = self.model.take_warning() {
+            let msg = format!("fmi2DoStep from t = {t0}: {w}");
+            return self.fail(Status::Warning, &msg);
+        }
         Status::Ok
     }
 }
