@@ -271,10 +271,6 @@ pub struct Aircraft {
     t_g_in: f64,
     /// The input `t_g`, the car's `t_state` (fmi2_export::stamp).
     t_g: fmi2_export::stamp::InputStamp,
-    /// An ignored time stamp of this communication step, for the layer's warning; once per instance
-    /// (`stamp_warned`), so that a host holding an unconnected input at 0 is told once, not every step.
-    stamp_warning: Option<String>,
-    stamp_warned: bool,
 }
 
 /// What the four RK4 stages of one internal step share: the airframe, the propeller, the held
@@ -494,8 +490,8 @@ impl Aircraft {
             );
             [cs * ex + sn * ey, -sn * ex + cs * ey, u.h_platform_g]
         });
-        // The car's position inputs hold at t_g_in: carry the
-        // aircraft to the end of this internal step with the car's velocity.
+        // The car's position inputs hold at t_g_in: carry the aircraft to the end of this internal
+        // step with the car's velocity.
         let age = t + dt - self.t_g_in;
         let (xg, yg) = (u.x_g + u.vx_g * age, u.y_g + u.vy_g * age);
         x[ix::PN] = xg + cs * off[0] - sn * off[1];
@@ -774,16 +770,8 @@ impl Model for Aircraft {
         self.inputs_written = true;
         // The car's position holds at the car's own time when it is connected (`t_g`), else at the
         // time of its write.
-        match self.t_g.take(t, h) {
-            Ok(Some(t_g)) => self.t_g_in = t_g,
-            Ok(None) => {}
-            Err(e) => {
-                if !std::mem::replace(&mut self.stamp_warned, true) {
-                    self.stamp_warning = Some(format!(
-                        "input t_g ignored, its inputs taken at the time of their write (warned once): {e}"
-                    ));
-                }
-            }
+        if let Some(t_g) = self.t_g.take("t_g", t, h) {
+            self.t_g_in = t_g;
         }
     }
 
@@ -896,7 +884,7 @@ impl Model for Aircraft {
     }
 
     fn take_warning(&mut self) -> Option<String> {
-        self.stamp_warning.take()
+        self.t_g.take_warning()
     }
 
     fn end_step(&mut self, _t: f64) {

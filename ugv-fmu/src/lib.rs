@@ -100,10 +100,6 @@ pub struct Ugv {
     /// An aircraft input was written since the last communication step began (a `t_a` then retimes
     /// the sample).
     ac_written: bool,
-    /// An ignored time stamp of this communication step, for the layer's warning; once per instance
-    /// (`stamp_warned`), so that a host holding an unconnected input at 0 is told once, not every step.
-    stamp_warning: Option<String>,
-    stamp_warned: bool,
     /// The next sub-step is the first one of a communication step (set by `begin_step`, and by any
     /// input write) and records `f_est_applied`.
     inputs_new: bool,
@@ -324,16 +320,11 @@ impl Model for Ugv {
         // The aircraft's inputs written for this step hold at the aircraft's own time when it is
         // connected (`t_a`: t + h from a Gauss-Seidel master that stepped the aircraft first, t from
         // a Jacobi one), else at the time of their write.
-        match self.t_a.take(t, h) {
-            Ok(Some(t_a)) if std::mem::take(&mut self.ac_written) => self.t_sample = t_a,
-            Ok(_) => {}
-            Err(e) => {
-                if !std::mem::replace(&mut self.stamp_warned, true) {
-                    self.stamp_warning = Some(format!(
-                        "input t_a ignored, its inputs taken at the time of their write (warned once): {e}"
-                    ));
-                }
-            }
+        let stamp = self.t_a.take("t_a", t, h);
+        if let Some(t_a) = stamp
+            && std::mem::take(&mut self.ac_written)
+        {
+            self.t_sample = t_a;
         }
         self.ac_written = false;
     }
@@ -366,14 +357,14 @@ impl Model for Ugv {
         Ok(StepOutcome::Continue)
     }
 
+    fn take_warning(&mut self) -> Option<String> {
+        self.t_a.take_warning()
+    }
+
     /// The outputs once per communication step, at the end of its last sub-step (`t_now`, the same
     /// value the sub-step used, so they are the bits an update after every sub-step gave): nothing
     /// within a step reads them, and computing them after each of the ten 1 ms sub-steps was about
     /// half of the model's cost (13 trigonometric calls each).
-    fn take_warning(&mut self) -> Option<String> {
-        self.stamp_warning.take()
-    }
-
     fn end_step(&mut self, _t: f64) {
         self.update_outputs(self.t_now);
     }
