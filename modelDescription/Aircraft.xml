@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{e7319f6d-29d0-8e48-8747-7cb881800646}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{6d41e497-b9b5-853d-9b03-533d27cb5621}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -574,6 +574,15 @@
     <ScalarVariable name="dt_autopilot" valueReference="167" description="Period of the autopilot (TECS, lateral loops, flare): the law is sampled every whole number of internal sub-steps that covers it and its actuators are held in between; at or below the sub-step: every sub-step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.00001" max="0.1" start="0.005"/>
     </ScalarVariable>
+    <ScalarVariable name="servo_tc" valueReference="168" description="Elevator servo: first-order lag time constant (0: none, the elevator follows the command at each tick)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo_rate" valueReference="169" description="Elevator servo: rate limit after the lag (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_e_applied" valueReference="170" description="Elevator deflection the airframe sees, after the servo model (delta_e at the last tick when servo_tc = servo_rate = 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -646,6 +655,7 @@
       <Unknown index="85" dependencies="" dependenciesKind=""/>
       <Unknown index="86" dependencies="15" dependenciesKind="dependent"/>
       <Unknown index="87" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -717,6 +727,7 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="171"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -14,7 +14,7 @@
 //!    control law is evaluated at the present state and inputs (cached from the end of the previous
 //!    step unless an input was written or the step size changed): TECS thrust command and elevator,
 //!    course/roll loops, throttle from the inverse propeller model. Its actuators are held until the
-//!    next tick (a sampled autopilot).
+//!    next tick (a sampled autopilot); the elevator passes the optional servo model ([`servo`]) first.
 //! 2. A new turbulence sample is drawn (held over the step).
 //! 3. RK4 advances the airframe with the actuators held; the gust is evaluated at the stage times. Hot
 //!    path (see [`dynamics`]): the held actuators are folded into the model once per step
@@ -50,6 +50,7 @@ pub mod kinematics;
 pub mod lateral;
 pub mod params;
 pub mod propulsion;
+pub mod servo;
 pub mod tecs;
 pub mod trim;
 mod variables;
@@ -80,6 +81,11 @@ pub struct Params {
     /// (flight stacks run TECS at 50-100 Hz; PX4 runs its fixed-wing position control at 50 Hz).
     /// A value at or below the sub-step samples it every internal step.
     pub dt_autopilot: f64,
+    /// Elevator servo ([`servo`]) lag time constant, s; 0: no lag (the default).
+    pub servo_tc: f64,
+    /// Elevator servo rate limit, rad/s; 0: none (the default). With both 0 the elevator follows the
+    /// command at every tick.
+    pub servo_rate: f64,
     pub x0: f64,
     pub y0: f64,
     pub h0: f64,
@@ -123,6 +129,8 @@ impl Default for Params {
             // ms steps, so that the effort model (T_cmd, dT_cmd_dV) predicts the thrust of the next
             // step exactly.
             dt_autopilot: 0.005,
+            servo_tc: 0.0,
+            servo_rate: 0.0,
             x0: 0.0,
             y0: 0.0,
             h0: 15.0,
@@ -557,6 +565,11 @@ impl Aircraft {
 
     // ---- derived outputs (computed on read)
 
+    /// Elevator deflection the airframe sees (after the servo model), rad.
+    pub fn delta_e_applied(&self) -> f64 {
+        self.act_held.surfaces.de
+    }
+
     /// Angle of attack, rad.
     pub fn alpha(&self) -> f64 {
         fastmath::atan2(self.law.v_rel[2], self.law.v_rel[0])
@@ -734,6 +747,8 @@ impl Model for Aircraft {
         }
         self.trim_thrust = ft.thrust;
         self.trim_residual = ft.residual;
+        // The servo starts at the trim deflection.
+        self.act_held = ft.act;
         self.dryden.gust = turb0;
         self.dryden.rates = rates0;
 
@@ -791,7 +806,17 @@ impl Model for Aircraft {
                 self.refresh_law(period);
             }
             let law = &self.law;
+            // The elevator servo moves from the deflection of the last tick (the command itself when
+            // the servo is off).
+            let de_prev = self.act_held.surfaces.de;
             self.act_held = law.act;
+            self.act_held.surfaces.de = servo::step(
+                de_prev,
+                law.act.surfaces.de,
+                period,
+                self.p.servo_tc,
+                self.p.servo_rate,
+            );
             self.t_cmd_held = law.tecs.t_cmd;
             self.f_lat_held = law.lat.f_lat_cmd;
             self.va_h_held = (law.meas.v_a, law.meas.h);

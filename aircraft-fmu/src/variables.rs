@@ -693,4 +693,27 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     )
     .unit("s")
     .range(1e-5, 0.1);
+    t.parameter(
+        "servo_tc",
+        "Elevator servo: first-order lag time constant (0: none, the elevator follows the command at \
+        each tick)",
+        fmi2_export::field!(p.servo_tc),
+    )
+    .unit("s")
+    .range(0.0, 0.5);
+    t.parameter(
+        "servo_rate",
+        "Elevator servo: rate limit after the lag (0: none)",
+        fmi2_export::field!(p.servo_rate),
+    )
+    .unit("rad/s")
+    .range(0.0, 100.0);
+    // Declared last, so that every earlier variable keeps its value reference.
+    t.output(
+        "delta_e_applied",
+        "Elevator deflection the airframe sees, after the servo model (delta_e at the last tick \
+        when servo_tc = servo_rate = 0)",
+        |m| m.delta_e_applied(),
+    )
+    .unit("rad");
 }

@@ -258,3 +258,73 @@ fn mean_crosswind_with_shear_is_trimmed_at_the_start_height_and_held() {
     assert_eq!(flat.init(0.0, None), Status::Ok);
     assert!((flat.get("wind_total_y") + 5.0).abs() < 1e-12);
 }
+
+/// The elevator servo. Off by default: the deflection the airframe sees is, bit for bit, the command
+/// of the last tick. On, it is that command through `servo::step` (the test replays it on the recorded
+/// commands), starts at the trim, trails the command after a height step, moves at most at the rate
+/// limit (which acts), and is part of the FMU state. With one tick per communication step (5 ms) the
+/// command of the coming tick is the `delta_e` read after the inputs are written.
+#[test]
+fn the_elevator_servo_lags_and_rate_limits_the_command() {
+    const DT: f64 = 0.005;
+    let (tau, rate) = (0.03, 0.3);
+    // Returns the (command, applied) pairs: the command read before each step, the deflection after it.
+    let fly = |inst: &mut Inst, k0: usize, steps: usize| -> Vec<(f64, f64)> {
+        (k0..k0 + steps)
+            .map(|k| {
+                let t = k as f64 * DT;
+                if t >= 1.0 - 1e-9 {
+                    inst.set("h_des", 20.0);
+                }
+                let cmd = inst.get("delta_e");
+                assert_eq!(inst.do_step(t, DT), Status::Ok);
+                (cmd, inst.get("delta_e_applied"))
+            })
+            .collect()
+    };
+    let mut off = init_with(&[]);
+    let trim = off.get("delta_e");
+    assert!((off.get("delta_e_applied") - trim).abs() < 1e-9);
+    let r_off = fly(&mut off, 0, 1000);
+    assert!(
+        r_off.iter().all(|&(c, a)| a == c),
+        "servo off: applied != command"
+    );
+
+    let mut on = init_with(&[("servo_tc", tau), ("servo_rate", rate)]);
+    assert!(
+        (on.get("delta_e_applied") - trim).abs() < 1e-9,
+        "the servo starts at the trim"
+    );
+    let mut prev = on.get("delta_e_applied");
+    let r_on = fly(&mut on, 0, 4000);
+    let (mut max_rate, mut max_lag) = (0.0f64, 0.0f64);
+    for &(c, a) in &r_on {
+        let replay = aircraft_fmu::servo::step(prev, c, DT, tau, rate);
+        assert!(
+            (a - replay).abs() < 1e-12,
+            "applied {a} against the replayed servo {replay}"
+        );
+        max_rate = max_rate.max((a - prev).abs() / DT);
+        max_lag = max_lag.max((a - c).abs());
+        prev = a;
+    }
+    let h_end = on.get("h");
+    println!(
+        "servo on (tau {tau} s, {rate} rad/s): max rate {max_rate:.3} rad/s, max lag {max_lag:.3} rad, \
+         h(20 s) {h_end:.2} m"
+    );
+    assert!(max_rate <= rate * (1.0 + 1e-9), "{max_rate}");
+    assert!(
+        max_rate > 0.9 * rate,
+        "the rate limit never acts: {max_rate}"
+    );
+    assert!(max_lag > 0.01, "the servo does not lag: {max_lag}");
+    assert!((h_end - 20.0).abs() < 0.5, "{h_end}");
+
+    // Save, continue, restore, continue again: the servo position is part of the state.
+    let snap = on.save_state();
+    let first = fly(&mut on, 4000, 200);
+    assert_eq!(on.restore_state(&snap), Status::Ok);
+    assert_eq!(fly(&mut on, 4000, 200), first);
+}
