@@ -252,6 +252,9 @@ pub struct Aircraft {
     /// commands, the airspeed and height it measured (the turbulence filter's scales use them over
     /// the hold), the time since the tick and the length of the hold, s.
     act_held: Actuators,
+    /// The elevator servo's position at the last tick's end, rad (the held deflection is the tick's
+    /// mean, [`servo::held`]).
+    servo_de: f64,
     t_cmd_held: f64,
     f_lat_held: f64,
     va_h_held: (f64, f64),
@@ -749,6 +752,7 @@ impl Model for Aircraft {
         self.trim_residual = ft.residual;
         // The servo starts at the trim deflection.
         self.act_held = ft.act;
+        self.servo_de = ft.act.surfaces.de;
         self.dryden.gust = turb0;
         self.dryden.rates = rates0;
 
@@ -806,17 +810,13 @@ impl Model for Aircraft {
                 self.refresh_law(period);
             }
             let law = &self.law;
-            // The elevator servo moves from the deflection of the last tick (the command itself when
-            // the servo is off).
-            let de_prev = self.act_held.surfaces.de;
+            // The elevator servo moves on from its position at the last tick; the airframe is held at
+            // the tick's mean (the command itself when the servo is off).
+            let (tau, rate) = (self.p.servo_tc, self.p.servo_rate);
+            let start = self.servo_de;
+            self.servo_de = servo::step(start, law.act.surfaces.de, period, tau, rate);
             self.act_held = law.act;
-            self.act_held.surfaces.de = servo::step(
-                de_prev,
-                law.act.surfaces.de,
-                period,
-                self.p.servo_tc,
-                self.p.servo_rate,
-            );
+            self.act_held.surfaces.de = servo::held(start, self.servo_de, tau > 0.0 || rate > 0.0);
             self.t_cmd_held = law.tecs.t_cmd;
             self.f_lat_held = law.lat.f_lat_cmd;
             self.va_h_held = (law.meas.v_a, law.meas.h);

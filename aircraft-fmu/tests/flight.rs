@@ -260,8 +260,8 @@ fn mean_crosswind_with_shear_is_trimmed_at_the_start_height_and_held() {
 }
 
 /// The elevator servo. Off by default: the deflection the airframe sees is, bit for bit, the command
-/// of the last tick. On, it is that command through `servo::step` (the test replays it on the recorded
-/// commands), starts at the trim, trails the command after a height step, moves at most at the rate
+/// of the last tick. On, it is the tick's mean of the servo position that `servo::step` moves (the test
+/// replays it on the recorded commands), starts at the trim, trails the command after a height step, moves at most at the rate
 /// limit (which acts), and is part of the FMU state. With one tick per communication step (5 ms) the
 /// command of the coming tick is the `delta_e` read after the inputs are written.
 #[test]
@@ -296,18 +296,20 @@ fn the_elevator_servo_lags_and_rate_limits_the_command() {
         (on.get("delta_e_applied") - trim).abs() < 1e-9,
         "the servo starts at the trim"
     );
-    let mut prev = on.get("delta_e_applied");
+    // The servo's position, replayed from the trim; the airframe sees each tick's mean.
+    let mut pos = on.get("delta_e_applied");
     let r_on = fly(&mut on, 0, 4000);
     let (mut max_rate, mut max_lag) = (0.0f64, 0.0f64);
     for &(c, a) in &r_on {
-        let replay = aircraft_fmu::servo::step(prev, c, DT, tau, rate);
+        let end = aircraft_fmu::servo::step(pos, c, DT, tau, rate);
+        let replay = aircraft_fmu::servo::held(pos, end, true);
         assert!(
             (a - replay).abs() < 1e-12,
             "applied {a} against the replayed servo {replay}"
         );
-        max_rate = max_rate.max((a - prev).abs() / DT);
+        max_rate = max_rate.max((end - pos).abs() / DT);
         max_lag = max_lag.max((a - c).abs());
-        prev = a;
+        pos = end;
     }
     let h_end = on.get("h");
     println!(
