@@ -36,8 +36,8 @@ import sys
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # also when loaded by path
 import landing_runs  # noqa: E402
 from landing_runs import LANDING, SYSTEM  # noqa: E402
+from touchdown_study import DELAYS, seeds  # noqa: E402  (the study's runs, one definition)
 
-DELAYS = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
 TOUCHDOWN, HOLD = 7, 6
 RECORD = ["aircraft.h", "aircraft.h_dot", "tdpa_a.phase", "ugv.touchdown", "ugv.dvz_td", "ugv.h_platform"]
 SETTLE = 1.0  # s at the start of a hold left out: the end of the flare
@@ -96,7 +96,8 @@ def near_surface(cols, band):
 
 def study(runs, seed0=1001, band=0.1, limit=0.5, sets=(), jobs=None, system=None):
     system = system or SYSTEM
-    specs = [(DELAYS[k % len(DELAYS)], seed0 + k) for k in range(runs)]
+    specs = list(zip([DELAYS[k % len(DELAYS)] for k in range(runs)],
+                     seeds(runs, seed0, len(DELAYS), "independent")))
     with cf.ThreadPoolExecutor(jobs or os.cpu_count() or 2) as ex:
         results = list(ex.map(lambda s: run(system, s[0], s[1], sets), specs))
     failed = sum(r is None for r in results)

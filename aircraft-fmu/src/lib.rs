@@ -568,11 +568,6 @@ impl Aircraft {
 
     // ---- derived outputs (computed on read)
 
-    /// Elevator deflection the airframe sees (after the servo model), rad.
-    pub fn delta_e_applied(&self) -> f64 {
-        self.act_held.surfaces.de
-    }
-
     /// Angle of attack, rad.
     pub fn alpha(&self) -> f64 {
         fastmath::atan2(self.law.v_rel[2], self.law.v_rel[0])

@@ -713,7 +713,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "delta_e_applied",
         "Elevator deflection the airframe sees, after the servo model (delta_e at the last tick \
         when servo_tc = servo_rate = 0)",
-        |m| m.delta_e_applied(),
+        |m| m.act_held.surfaces.de,
     )
     .unit("rad");
 }
