@@ -14,9 +14,9 @@
 //! | FLARE gate (instant) | - | |x_rel| <= gate_x, |y_rel| <= gate_y, ‖v_rel‖ <= gate_v, |phi| <= gate_phi -> FINAL, else RETRY |
 //! | FINAL (flare) | brakes to h_platform + h_hold (rate at most final_sink_rate) | h_des at the hold height and h_rel <= h_hold + gate_h_tol -> HOLD |
 //! | HOLD (flare) | holds h_platform + h_hold | commit: |x_rel| <= commit_x, |y_rel| <= commit_y, ‖v_rel‖ <= commit_v, sink -h_dot <= commit_sink -> TOUCHDOWN; HOLD longer than t_hold_max -> RETRY |
-//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
+//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below, then on at td_settle_rate (0: holds) | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
 //! | RETRY | climbs at climb_rate to h_platform + h_sync | h_rel >= h_sync - retry_h_tol -> SYNC |
-//! | LANDED | goes on sinking at td_sink_rate (the contact itself is the ground vehicle's verdict) | terminal |
+//! | LANDED | goes on as in TOUCHDOWN (the contact itself is the ground vehicle's verdict) | terminal |
 //!
 //! In FINAL, HOLD and TOUCHDOWN a touchdown bound (|x_rel| <= touch_x, |y_rel| <= touch_y) violated
 //! while h_rel > h_commit -> RETRY; below h_commit the aircraft is committed. The touchdown commit rule
@@ -85,6 +85,9 @@ pub struct LandingParams {
     pub commit_sink: f64,
     /// Ramp rate of h_des in TOUCHDOWN (the touchdown sink rate), m/s.
     pub td_sink_rate: f64,
+    /// Rate at which h_des goes on down once it has reached h_platform - h_final_below (TOUCHDOWN and
+    /// LANDED), m/s; 0 holds it there.
+    pub td_settle_rate: f64,
     /// Largest vertical acceleration of the commanded height trajectory, m/s^2.
     pub a_v_max: f64,
     /// Rate of h_des down to a level (APPROACH, SYNC), m/s.
@@ -125,6 +128,7 @@ impl Default for LandingParams {
             commit_v: 0.5,
             commit_sink: 0.4,
             td_sink_rate: 0.2,
+            td_settle_rate: 0.0,
             a_v_max: 1.0,
             level_sink_rate: 1.5,
             h_commit: 0.3,
@@ -146,6 +150,7 @@ impl LandingParams {
             ("t_descent", p.t_descent),
             ("gate_h_tol", p.gate_h_tol),
             ("h_final_below", p.h_final_below),
+            ("td_settle_rate", p.td_settle_rate),
             ("h_commit", p.h_commit),
             ("h_touch", p.h_touch),
             ("retry_h_tol", p.retry_h_tol),
@@ -268,6 +273,18 @@ impl LandingSm {
     fn track(&mut self, p: &LandingParams, target: f64, rate: f64, dt: f64) {
         (self.h_des, self.h_dot_des) =
             track(self.h_des, self.h_dot_des, target, rate, p.a_v_max, dt);
+    }
+
+    /// TOUCHDOWN and LANDED: down at td_sink_rate to the aim point h_platform - h_final_below below
+    /// the surface, then on at td_settle_rate (the aim point bounds the touchdown sink; without the
+    /// settle rate the aircraft can float in ground effect above it in still air).
+    fn track_touchdown(&mut self, p: &LandingParams, dt: f64) {
+        let aim = p.h_platform - p.h_final_below;
+        if self.h_des > aim || p.td_settle_rate == 0.0 {
+            self.track(p, aim, p.td_sink_rate, dt);
+        } else {
+            self.track(p, f64::NEG_INFINITY, p.td_settle_rate, dt);
+        }
     }
 
     /// Towards a level (APPROACH, SYNC, RETRY): up at climb_rate, down at level_sink_rate (a rate that stays
@@ -399,7 +416,7 @@ impl LandingSm {
                             self.track(p, h_hold, p.final_sink_rate, dt);
                             return;
                         }
-                        self.track(p, p.h_platform - p.h_final_below, p.td_sink_rate, dt);
+                        self.track_touchdown(p, dt);
                         if h_rel <= p.h_touch {
                             if inside {
                                 self.phase = Phase::Landed;
@@ -419,7 +436,7 @@ impl LandingSm {
             }
             // Keep sinking onto the surface: the touchdown itself is the ground vehicle's verdict.
             Phase::Landed => {
-                self.track(p, p.h_platform - p.h_final_below, p.td_sink_rate, dt);
+                self.track_touchdown(p, dt);
             }
         }
     }
@@ -804,6 +821,60 @@ mod tests {
             "it keeps sinking: {}",
             sm.h_dot_des
         );
+    }
+
+    #[test]
+    fn touchdown_holds_the_aim_point_or_goes_on_at_the_settle_rate() {
+        // The aircraft floats 0.1 m above the platform (ground effect in still air) while h_des ramps
+        // at 0.1 m/s to the aim point 0.1 m below the surface, at the default vertical acceleration.
+        let float = |settle: f64| {
+            let p = LandingParams {
+                td_sink_rate: 0.1,
+                h_final_below: 0.1,
+                td_settle_rate: settle,
+                ..LandingParams::default()
+            };
+            let aim = p.h_platform - p.h_final_below;
+            let mut sm = LandingSm {
+                phase: Phase::Touchdown,
+                h_des: p.h_platform + p.h_hold,
+                ..Default::default()
+            };
+            let mut trace = Vec::new();
+            for _ in 0..2000 {
+                sm.step(&p, &obs(0.0, 0.0, p.h_platform + 0.1), DT);
+                assert_eq!(sm.phase, Phase::Touchdown);
+                trace.push((sm.h_des, sm.h_dot_des));
+            }
+            (aim, trace)
+        };
+        // Without a settle rate the aim point is reached within 6.2 s and held.
+        let (aim, t) = float(0.0);
+        assert!(
+            t[620..].iter().all(|&(h, v)| h == aim && v == 0.0),
+            "{:?}",
+            t[620]
+        );
+        // With 0.05 m/s it reaches the aim point on the same trajectory and then goes on down at
+        // 0.05 m/s, never faster, each rate change within a_v_max dt.
+        let (aim, t) = float(0.05);
+        let (held, _) = float(0.0);
+        assert_eq!(held, aim);
+        let k = t
+            .iter()
+            .position(|&(h, _)| h <= aim)
+            .expect("reaches the aim");
+        assert!((590..=620).contains(&k), "{k}");
+        assert!(t[..k] == float(0.0).1[..k]);
+        for w in t.windows(2) {
+            assert!(
+                w[1].1 >= -0.1 - 1e-12 && (w[1].1 - w[0].1).abs() <= DT + 1e-12,
+                "{w:?}"
+            );
+        }
+        let (h_end, v_end) = t[1999];
+        assert!((v_end + 0.05).abs() < 1e-12, "{v_end}");
+        assert!(h_end < aim - 0.05 * (1999 - k - 10) as f64 * DT, "{h_end}");
     }
 
     #[test]

@@ -587,4 +587,13 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         "Resets of the energy accounts (epoch changes)",
         |m| m.y.n_resets,
     );
+    // Declared last so that every earlier value reference stays.
+    t.parameter(
+        "td_settle_rate",
+        "Rate at which h_des goes on down once it has reached h_platform - h_final_below (TOUCHDOWN, \
+        LANDED); 0 holds it at that aim point",
+        fmi2_export::field!(p.landing.td_settle_rate),
+    )
+    .unit("m/s")
+    .range(0.0, 5.0);
 }
