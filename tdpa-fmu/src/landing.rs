@@ -283,6 +283,7 @@ impl LandingSm {
         if self.h_des > aim || p.td_settle_rate == 0.0 {
             self.track(p, aim, p.td_sink_rate, dt);
         } else {
+            // No target below: the trajectory accelerates to the settle rate and keeps it.
             self.track(p, f64::NEG_INFINITY, p.td_settle_rate, dt);
         }
     }
