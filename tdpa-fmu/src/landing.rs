@@ -828,54 +828,66 @@ mod tests {
     fn touchdown_holds_the_aim_point_or_goes_on_at_the_settle_rate() {
         // The aircraft floats 0.1 m above the platform (ground effect in still air) while h_des ramps
         // at 0.1 m/s to the aim point 0.1 m below the surface, at the default vertical acceleration.
-        let float = |settle: f64| {
-            let p = LandingParams {
-                td_sink_rate: 0.1,
-                h_final_below: 0.1,
-                td_settle_rate: settle,
-                ..LandingParams::default()
-            };
-            let aim = p.h_platform - p.h_final_below;
+        let params = |settle: f64| LandingParams {
+            td_sink_rate: 0.1,
+            h_final_below: 0.1,
+            td_settle_rate: settle,
+            ..LandingParams::default()
+        };
+        let float = |phase: Phase, h_des: f64, settle: f64| {
+            let p = params(settle);
             let mut sm = LandingSm {
-                phase: Phase::Touchdown,
-                h_des: p.h_platform + p.h_hold,
+                phase,
+                h_des,
                 ..Default::default()
             };
-            let mut trace = Vec::new();
-            for _ in 0..2000 {
-                sm.step(&p, &obs(0.0, 0.0, p.h_platform + 0.1), DT);
-                assert_eq!(sm.phase, Phase::Touchdown);
-                trace.push((sm.h_des, sm.h_dot_des));
-            }
-            (aim, trace)
+            (0..2000)
+                .map(|_| {
+                    sm.step(&p, &obs(0.0, 0.0, p.h_platform + 0.1), DT);
+                    assert_eq!(sm.phase, phase);
+                    (sm.h_des, sm.h_dot_des)
+                })
+                .collect::<Vec<_>>()
         };
+        let p = params(0.0);
+        let (aim, hold) = (p.h_platform - p.h_final_below, p.h_platform + p.h_hold);
         // Without a settle rate the aim point is reached within 6.2 s and held.
-        let (aim, t) = float(0.0);
+        let held = float(Phase::Touchdown, hold, 0.0);
         assert!(
-            t[620..].iter().all(|&(h, v)| h == aim && v == 0.0),
+            held[620..].iter().all(|&(h, v)| h == aim && v == 0.0),
             "{:?}",
-            t[620]
+            held[620]
         );
-        // With 0.05 m/s it reaches the aim point on the same trajectory and then goes on down at
-        // 0.05 m/s, never faster, each rate change within a_v_max dt.
-        let (aim, t) = float(0.05);
-        let (held, _) = float(0.0);
-        assert_eq!(held, aim);
+        // With 0.05 m/s it reaches the aim point on the same trajectory, then goes on down,
+        // accelerating within a_v_max dt per step to the settle rate and never faster.
+        let t = float(Phase::Touchdown, hold, 0.05);
         let k = t
             .iter()
             .position(|&(h, _)| h <= aim)
             .expect("reaches the aim");
         assert!((590..=620).contains(&k), "{k}");
-        assert!(t[..k] == float(0.0).1[..k]);
-        for w in t.windows(2) {
-            assert!(
-                w[1].1 >= -0.1 - 1e-12 && (w[1].1 - w[0].1).abs() <= DT + 1e-12,
-                "{w:?}"
-            );
+        assert!(t[..=k] == held[..=k]);
+        for (i, w) in t.windows(2).enumerate() {
+            let bound = if i + 1 > k { -0.05 } else { -0.1 };
+            assert!(w[1].1 >= bound - 1e-12, "{i}: {w:?}");
+            assert!((w[1].1 - w[0].1).abs() <= DT + 1e-12, "{i}: {w:?}");
         }
         let (h_end, v_end) = t[1999];
         assert!((v_end + 0.05).abs() < 1e-12, "{v_end}");
         assert!(h_end < aim - 0.05 * (1999 - k - 10) as f64 * DT, "{h_end}");
+        // LANDED goes on the same way from the aim point; without a settle rate it stays there.
+        let landed = float(Phase::Landed, aim, 0.05);
+        assert!((landed[1999].1 + 0.05).abs() < 1e-12, "{:?}", landed[1999]);
+        assert!(
+            landed[1999].0 < aim - 0.05 * 1900.0 * DT,
+            "{:?}",
+            landed[1999]
+        );
+        assert!(
+            float(Phase::Landed, aim, 0.0)
+                .iter()
+                .all(|&(h, v)| h == aim && v == 0.0)
+        );
     }
 
     #[test]

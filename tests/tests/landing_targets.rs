@@ -665,7 +665,7 @@ fn turbulent_study(seeds: std::ops::RangeInclusive<i64>) -> Vec<Run> {
 /// seed 5 at 0.68 m/s after two retries at 0.9 s (40 of 45 with the PC's admittance path, `pc_path = 0`;
 /// README, Touchdown).
 #[test]
-#[ignore = "not met: 39 of 45 succeed (sinks 0.52-0.57 m/s at 0.1-0.4 s seed 2, 0.507 m/s at 0.7 s seed 3, 0.68 m/s after two retries at 0.9 s seed 5); 45 of 45 at v_land 22 m/s with the slow touchdown, which loses R2 and the 11 s descent; README, Touchdown"]
+#[ignore = "not met: 39 of 45 succeed (sinks 0.52-0.57 m/s at 0.1-0.4 s seed 2, 0.507 m/s at 0.7 s seed 3, 0.68 m/s after two retries at 0.9 s seed 5); 45 of 45 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent; README, Touchdown"]
 fn light_turbulence_at_least_43_of_45_runs_succeed() {
     let runs = turbulent_cell(1..=5);
     let tab = table(&runs);
@@ -710,7 +710,7 @@ fn wilson_interval_matches_a_hand_value() {
 /// 184, 175 and 179; the 828 runs together 0.866 (0.841-0.887; 0.885 with the PC's admittance path),
 /// while a lower bound of 0.90 from 207 runs needs a rate of about 0.94 (docs/touchdown_study.md).
 #[test]
-#[ignore = "not met: 179 of 207 succeed, Wilson 95 % lower bound 0.811 (< 0.90); 828 runs on four seed sets give 0.866 (0.841-0.887): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown, which loses R2 and the 11 s descent (docs/touchdown_study.md, README)"]
+#[ignore = "not met: 179 of 207 succeed, Wilson 95 % lower bound 0.811 (< 0.90); 828 runs on four seed sets give 0.866 (0.841-0.887): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (docs/touchdown_study.md, README)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_study(1001..=1207);
     let n = runs.iter().filter(|r| success(r)).count();
