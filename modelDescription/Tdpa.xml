@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{4cee2e17-539f-8358-9d7b-6360024da3a1}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{af71ed37-fcc4-81db-9b21-081c800aa1f9}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -417,16 +417,16 @@
     <ScalarVariable name="epoch" valueReference="119" description="Packet: own energy-account epoch" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="f_pred" valueReference="120" description="Packet: effort of the command sent, from the vehicle&apos;s effort model" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_pred" valueReference="120" description="Effort of the command sent, predicted from the vehicle&apos;s effort model (the packet carries the applied f_sent)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_lat_pred" valueReference="121" description="Packet: lateral effort of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_lat_pred" valueReference="121" description="Lateral effort of the command sent, predicted" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fx_pred" valueReference="122" description="Packet: effort vector x of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fx_pred" valueReference="122" description="Effort vector x of the command sent, predicted" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="fy_pred" valueReference="123" description="Packet: effort vector y of the command sent" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="fy_pred" valueReference="123" description="Effort vector y of the command sent, predicted" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="x_rel_hat" valueReference="124" description="Extrapolated relative position x_g - x_a (eqs. 20, 21)" causality="output" variability="continuous" initial="calculated">
@@ -492,6 +492,18 @@
     <ScalarVariable name="td_settle_rate" valueReference="144" description="Rate at which h_des goes on down once it has reached h_platform - h_final_below (TOUCHDOWN, LANDED); 0 holds it at that aim point" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="5" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="f_sent" valueReference="145" description="Packet: effort the vehicle applied over the previous step (its f_applied; 0 before the first), for the partner&apos;s input energy (eq. 6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_lat_sent" valueReference="146" description="Packet: lateral effort the vehicle applied over the previous step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="fx_sent" valueReference="147" description="Packet: applied effort vector x of the previous step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="fy_sent" valueReference="148" description="Packet: applied effort vector y of the previous step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -529,6 +541,10 @@
       <Unknown index="142" dependencies="" dependenciesKind=""/>
       <Unknown index="143" dependencies="" dependenciesKind=""/>
       <Unknown index="144" dependencies="" dependenciesKind=""/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="111"/>
@@ -565,6 +581,10 @@
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

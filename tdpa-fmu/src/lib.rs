@@ -261,6 +261,11 @@ pub struct Outputs {
     pub f_lat_pred: f64,
     pub fx_pred: f64,
     pub fy_pred: f64,
+    /// Packet: the effort the vehicle applied over the previous step (scalar, lateral, vector), N.
+    pub f_sent: f64,
+    pub f_lat_sent: f64,
+    pub fx_sent: f64,
+    pub fy_sent: f64,
     pub x_rel_hat: f64,
     pub y_rel_hat: f64,
     pub age: f64,
@@ -492,6 +497,15 @@ impl Tdpa {
         self.y.fy_pred = e.vec[1];
     }
 
+    /// The packet's effort: the one applied over the previous step, or none.
+    fn set_sent_effort(&mut self, e: Option<&Effort>) {
+        let (f, f_lat, vec) = e.map_or((0.0, 0.0, [0.0; 2]), |e| (e.f, e.f_lat, e.vec));
+        self.y.f_sent = f;
+        self.y.f_lat_sent = f_lat;
+        self.y.fx_sent = vec[0];
+        self.y.fy_sent = vec[1];
+    }
+
     fn set_account_outputs(&mut self) {
         let a = &self.s.acc;
         self.y.e_in = a.e_in_own;
@@ -624,7 +638,12 @@ impl Model for Tdpa {
             self.s.acc.receive_e_in(held.e_in);
         }
 
-        // 3. Passivity margin: the previous command's power with the effort the vehicle applied.
+        // 3. Passivity margin: the previous command's power with the effort the vehicle applied. That
+        //    applied effort is also what the packet carries to the partner for its input energy (eq. 6
+        //    with the paper's f = T_cmd): the partner's credit then rests on applied quantities only,
+        //    whatever the error of the effort model this PC sizes its command with. Before the first
+        //    applied effort of an epoch the packet carries none (no input energy: the safe side).
+        self.set_sent_effort(None);
         if let Some((dt_prev, chi_act_prev)) = self.s.pending_applied.take() {
             let fl = self.u.f_applied - self.trim();
             let fn_ = self.u.f_lat_applied;
@@ -636,6 +655,7 @@ impl Model for Tdpa {
             };
             let p = power_of(kind, &e, self.s.v_sent, self.s.chi_sent, v_land);
             self.s.acc.e_out_applied += dt_prev * p.max(0.0);
+            self.set_sent_effort(Some(&e));
             // The model's error on that command, measured: it bounds the next command's error when the
             // error varies slowly (offset, slope, lag), and fades so that a past transient is forgotten.
             let err = match kind {

@@ -461,25 +461,25 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         .unit("1");
     t.output(
         "f_pred",
-        "Packet: effort of the command sent, from the vehicle's effort model",
+        "Effort of the command sent, predicted from the vehicle's effort model (the packet carries the applied f_sent)",
         |m| m.y.f_pred,
     )
     .unit("N");
     t.output(
         "f_lat_pred",
-        "Packet: lateral effort of the command sent",
+        "Lateral effort of the command sent, predicted",
         |m| m.y.f_lat_pred,
     )
     .unit("N");
     t.output(
         "fx_pred",
-        "Packet: effort vector x of the command sent",
+        "Effort vector x of the command sent, predicted",
         |m| m.y.fx_pred,
     )
     .unit("N");
     t.output(
         "fy_pred",
-        "Packet: effort vector y of the command sent",
+        "Effort vector y of the command sent, predicted",
         |m| m.y.fy_pred,
     )
     .unit("N");
@@ -596,4 +596,30 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
     )
     .unit("m/s")
     .range(0.0, 5.0);
+    // Declared last so that every earlier value reference stays.
+    t.output(
+        "f_sent",
+        "Packet: effort the vehicle applied over the previous step (its f_applied; 0 before the \
+        first), for the partner's input energy (eq. 6)",
+        |m| m.y.f_sent,
+    )
+    .unit("N");
+    t.output(
+        "f_lat_sent",
+        "Packet: lateral effort the vehicle applied over the previous step",
+        |m| m.y.f_lat_sent,
+    )
+    .unit("N");
+    t.output(
+        "fx_sent",
+        "Packet: applied effort vector x of the previous step",
+        |m| m.y.fx_sent,
+    )
+    .unit("N");
+    t.output(
+        "fy_sent",
+        "Packet: applied effort vector y of the previous step",
+        |m| m.y.fy_sent,
+    )
+    .unit("N");
 }

@@ -750,3 +750,40 @@ fn state_save_and_restore_is_bitwise() {
     let b = run(&mut i, t);
     assert_eq!(a, b);
 }
+
+/// The packet's effort (`f_sent`, `fx_sent`, `fy_sent`, `f_lat_sent`) is the effort the vehicle
+/// applied over the previous step, not the model's prediction: the partner's input energy (eq. 6)
+/// then rests on applied quantities even when the effort model is wrong. None before the first.
+#[test]
+fn the_packet_carries_the_applied_effort_of_the_previous_step() {
+    let mut i = instance(1, 1, &[("model_err_offset", 0.2)]);
+    own(
+        &mut i,
+        [0.0, 0.0, 20.0, 0.0, 20.0, 0.1, 400.0, 300.0, 30.0, 900.0],
+    );
+    packet(
+        &mut i,
+        [0.6, -50.0, 2.0, 21.0, 0.0, 12.0, 12.0, 0.0, 0.0, 0.0],
+    );
+    assert_eq!(i.do_step(1.0, DT), Status::Ok);
+    // First step: nothing applied yet, so no effort goes out (no input energy at the partner).
+    for n in ["f_sent", "f_lat_sent", "fx_sent", "fy_sent"] {
+        assert_eq!(i.get(n), 0.0, "{n} before the first applied effort");
+    }
+    // The vehicle applies another effort than the (perturbed) model predicts.
+    let f_pred = i.get("f_pred");
+    let (fl, fn_) = (f_pred - 60.0, 25.0);
+    assert_eq!(i.set("f_applied", fl), Status::Ok);
+    assert_eq!(i.set("f_lat_applied", fn_), Status::Ok);
+    assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+    close(i.get("f_sent"), fl, 1e-12, "f_sent = applied");
+    close(i.get("f_lat_sent"), fn_, 1e-12, "f_lat_sent = applied");
+    // The vector along / across the course the vehicle flew at the start of the applied step.
+    let (s, c) = 0.1f64.sin_cos();
+    close(i.get("fx_sent"), fl * c - fn_ * s, 1e-12, "fx_sent");
+    close(i.get("fy_sent"), fl * s + fn_ * c, 1e-12, "fy_sent");
+    assert!(
+        (i.get("f_pred") - fl).abs() > 1.0,
+        "f_pred stays the prediction"
+    );
+}

@@ -89,7 +89,7 @@ fn resident_set_stays_flat_over_100_load_cycles() {
     }
 }
 
-/// One full default landing (43.7 s simulated, six instances) in our master under valgrind's
+/// One full default landing (43.4 s simulated, six instances) in our master under valgrind's
 /// memcheck: no invalid read or write, no use of uninitialised memory, in the master or any FMU.
 #[test]
 fn a_full_landing_under_valgrind_has_no_memory_error() {
@@ -116,5 +116,5 @@ fn a_full_landing_under_valgrind_has_no_memory_error() {
         out.status,
         err.lines().rev().take(20).collect::<Vec<_>>().join("\n")
     );
-    assert!(stdout.contains("'ugv.landed' at t = 43.7 s"), "{stdout}");
+    assert!(stdout.contains("'ugv.landed' at t = 43.41 s"), "{stdout}");
 }

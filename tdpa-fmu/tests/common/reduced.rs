@@ -53,7 +53,7 @@ const IN_PKT: [&str; 12] = [
     "epoch_r",
 ];
 /// Outputs read at every step, in the order of [`Out`].
-const OUT: [&str; 16] = [
+const OUT: [&str; 20] = [
     "V_k_des",
     "chi_des",
     "epoch",
@@ -70,6 +70,10 @@ const OUT: [&str; 16] = [
     "E_out",
     "E_in",
     "h_des",
+    "f_sent",
+    "f_lat_sent",
+    "fx_sent",
+    "fy_sent",
 ];
 
 /// The outputs of one step.
@@ -83,6 +87,11 @@ struct Out {
     f_lat_pred: f64,
     fx_pred: f64,
     fy_pred: f64,
+    /// The packet's effort: what the vehicle applied over the previous step.
+    f_sent: f64,
+    f_lat_sent: f64,
+    fx_sent: f64,
+    fy_sent: f64,
     margin: f64,
     v_hat: f64,
     beta: f64,
@@ -107,6 +116,10 @@ fn read_out<T: TdpaEndpoint>(tdpa: &mut T) -> Out {
         f_lat_pred: v[5],
         fx_pred: v[6],
         fy_pred: v[7],
+        f_sent: v[16],
+        f_lat_sent: v[17],
+        fx_sent: v[18],
+        fy_sent: v[19],
         margin: v[8],
         v_hat: v[9],
         beta: v[10],
@@ -674,10 +687,10 @@ pub fn run<T: TdpaEndpoint, L: Link>(
                     vx: v.vx(),
                     vy: v.vy(),
                     v: v.v,
-                    f: out.f_pred,
-                    f_lat: out.f_lat_pred,
-                    fx: out.fx_pred,
-                    fy: out.fy_pred,
+                    f: out.f_sent,
+                    f_lat: out.f_lat_sent,
+                    fx: out.fx_sent,
+                    fy: out.fy_sent,
                     e_in: out.e_in,
                     epoch: out.epoch,
                     e_in_true: side.e_in_true,
