@@ -238,8 +238,10 @@ pub struct State {
     pub h_dot_sent: f64,
     /// Along-track clip of the previous command (anti-windup of C_X).
     pub x_clip: i8,
-    /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle).
-    pub pending_applied: Option<(f64, f64)>,
+    /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle,
+    /// trim effort subtracted from the model at that step, N). The applied effort is reduced by the trim
+    /// of the command's own step, so that prediction and measurement share one reference.
+    pub pending_applied: Option<(f64, f64, f64)>,
     /// Measured effort-model error: the largest |applied - predicted| effort of the recent commands,
     /// fading with [`F_ERR_MEMORY`], N.
     pub f_err: f64,
@@ -644,8 +646,8 @@ impl Model for Tdpa {
         //    whatever the error of the effort model this PC sizes its command with. Before the first
         //    applied effort of an epoch the packet carries none (no input energy: the safe side).
         self.set_sent_effort(None);
-        if let Some((dt_prev, chi_act_prev)) = self.s.pending_applied.take() {
-            let fl = self.u.f_applied - self.trim();
+        if let Some((dt_prev, chi_act_prev, trim_prev)) = self.s.pending_applied.take() {
+            let fl = self.u.f_applied - trim_prev;
             let fn_ = self.u.f_lat_applied;
             let (s, c) = chi_act_prev.sin_cos();
             let e = Effort {
@@ -726,7 +728,8 @@ impl Model for Tdpa {
             if self.p.budget == 1 {
                 let sgn = self.side_sign();
                 let rel = [sgn * self.y.x_rel_hat, sgn * self.y.y_rel_hat];
-                let f = model.effort(self.s.v_sent, self.s.chi_sent).vec;
+                // The effort that acts through this port: the scalar port stores no lateral energy.
+                let f = model.port_vector(kind, self.s.v_sent, self.s.chi_sent);
                 self.s.acc.e0 = self.p.e0_scale * popc::initial_budget(rel, f);
             }
         }
@@ -771,7 +774,7 @@ impl Model for Tdpa {
         self.set_effort_outputs(&model);
         self.s.v_sent = out.v;
         self.s.chi_sent = out.chi;
-        self.s.pending_applied = Some((dt, self.u.chi));
+        self.s.pending_applied = Some((dt, self.u.chi, self.trim()));
         // The margin reported now pairs E_in of the previous step with the applied energy up to it;
         // the E_in used for this step's command pairs with its applied effort at the next step.
         self.set_account_outputs();

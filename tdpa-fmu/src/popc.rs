@@ -143,7 +143,9 @@ impl Accounts {
 /// the aircraft behind the platform, f(0) (thrust) points towards the partner: E0 = T_cmd(0) d0. For the
 /// ground vehicle ahead, its drive force points away from the partner: E0 = 0 (slowing down with a
 /// positive drive force is negative output power, no energy is needed). E0 depends only on the state at
-/// the start of the epoch, never on the delay.
+/// the start of the epoch, never on the delay. `effort` is the effort that acts through the port
+/// ([`EffortModel::port_vector`]): for the paper's scalar port the longitudinal effort along the course
+/// only, since that port's power has no lateral term.
 pub fn initial_budget(rel: [f64; 2], effort: [f64; 2]) -> f64 {
     let d0 = rel[0].hypot(rel[1]);
     if !(d0.is_finite() && d0 > 0.0) {

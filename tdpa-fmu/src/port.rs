@@ -105,6 +105,20 @@ impl EffortModel {
         [fl * c - fn_ * s, fl * s + fn_ * c]
     }
 
+    /// The effort vector that acts through the port of `kind` at command (v, chi), runway axes, N: the
+    /// 2-D port's full vector; the scalar port's longitudinal effort along the actual course only (its
+    /// power `f (V - v_land)` has no lateral term, so neither has the energy it can store or deliver).
+    pub fn port_vector(&self, kind: PortKind, v: f64, chi: f64) -> [f64; 2] {
+        match kind {
+            PortKind::Scalar => {
+                let (s, c) = self.chi_act.sin_cos();
+                let fl = self.long(v);
+                [fl * c, fl * s]
+            }
+            PortKind::Vector => self.vector(v, chi),
+        }
+    }
+
     /// The command at which the modelled effort vanishes (the admittance PC's end point), if the slopes
     /// allow one: V0 = V_held - f / df_dV (and chi0 = chi_held - f_lat / df_lat_dchi for the 2-D port).
     /// `slope_min` rejects slopes so small that V0 would be meaningless.
@@ -207,6 +221,33 @@ mod tests {
         assert!((wrap_pi(-0.1) + 0.1).abs() < 1e-15);
         assert!((wrap_pi(2.0 * std::f64::consts::PI + 0.2) - 0.2).abs() < 1e-12);
         assert!(wrap_pi(-std::f64::consts::PI) > 0.0);
+    }
+
+    #[test]
+    fn the_scalar_ports_effort_vector_has_no_lateral_part() {
+        let m = EffortModel {
+            f: 40.0,
+            f_min: -100.0,
+            f_max: 100.0,
+            df_dv: 10.0,
+            v_held: 20.0,
+            f_lat: 30.0,
+            df_lat_dchi: 50.0,
+            chi_held: 0.0,
+            chi_act: 0.3,
+        };
+        let s = m.port_vector(PortKind::Scalar, 21.0, 0.1);
+        let (sn, cs) = 0.3f64.sin_cos();
+        assert!(
+            (s[0] - 50.0 * cs).abs() < 1e-12 && (s[1] - 50.0 * sn).abs() < 1e-12,
+            "{s:?}"
+        );
+        assert_eq!(
+            m.port_vector(PortKind::Vector, 21.0, 0.1),
+            m.vector(21.0, 0.1)
+        );
+        // The lateral effort is what the 2-D port adds.
+        assert!((m.vector(21.0, 0.1)[1] - s[1]).abs() > 1.0);
     }
 
     #[test]

@@ -755,6 +755,35 @@ fn state_save_and_restore_is_bitwise() {
 /// applied over the previous step, not the model's prediction: the partner's input energy (eq. 6)
 /// then rests on applied quantities even when the effort model is wrong. None before the first.
 #[test]
+fn in_deviation_mode_the_applied_effort_is_reduced_by_the_trim_of_its_own_step() {
+    let mut i = Fmu::new("t").inst;
+    assert_eq!(i.set_int("side", 1), Status::Ok);
+    assert_eq!(i.set_int("port", 1), Status::Ok);
+    assert_eq!(i.set_int("effort_mode", 1), Status::Ok);
+    assert_eq!(i.init(1.0, None), Status::Ok, "{:?}", i.logs());
+    own(
+        &mut i,
+        [0.0, 0.0, 20.0, 0.0, 20.0, 0.0, 400.0, 300.0, 30.0, 900.0],
+    );
+    packet(
+        &mut i,
+        [0.6, -50.0, 2.0, 21.0, 0.0, 12.0, 12.0, 0.0, 0.0, 0.0],
+    );
+    assert_eq!(i.set("f_trim", 250.0), Status::Ok);
+    assert_eq!(i.do_step(1.0, DT), Status::Ok);
+    // The vehicle applies 330 N over that step; by the next step its trim estimate has moved.
+    assert_eq!(i.set("f_applied", 330.0), Status::Ok);
+    assert_eq!(i.set("f_trim", 280.0), Status::Ok);
+    assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+    close(
+        i.get("f_sent"),
+        80.0,
+        1e-12,
+        "applied minus the command step's trim",
+    );
+}
+
+#[test]
 fn the_packet_carries_the_applied_effort_of_the_previous_step() {
     let mut i = instance(1, 1, &[("model_err_offset", 0.2)]);
     own(
