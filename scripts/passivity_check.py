@@ -52,7 +52,10 @@ actually happened, independently of the Tdpa FMU's own observer:
     schedule `delay_step_time*`/`delay_after*` when recorded; delivered at the first communication
     point at or after its arrival, newest by send time, taken by the consumer only in its own epoch)
     and the two must agree to rounding when the channel has no jitter and loses nothing. A margin with
-    the shifted series is reported too.
+    the shifted series is reported too. The producer's e_in is the FMU's eq. 6 with the partner's
+    effort as its packet carries it, the effort the partner's vehicle applied over its previous step
+    (`tdpa_x.f_sent`, `fx_sent`, `fy_sent`, from the same applied outputs as above), so the credit
+    rests on applied quantities too; this tool takes it from the recording and does not recompute it.
   - E0: the initial storage of the consumed TDPN (`tdpa_x.E0`, the energy-tank reading of passivity
     E_out - E_in <= E0) when the run used `budget = 1`; it is a definition of the run, taken from the
     FMU, constant over an epoch (the FMU fixes it at the epoch's first step with the partner's data,

@@ -14,8 +14,8 @@
 //!
 //! Safety: each side's E_out counts from its own reset, each side's E_in from its own reset, and a
 //! consumer credits only E_in of its own epoch. Between one side's reset and the arrival of the
-//! partner's first packet of the new epoch the consumer holds E_in = 0, so the PC lets no energy out:
-//! conservative, never active. Both sides reset (the initiator at once, the partner when the first
+//! partner's first packet of the new epoch the consumer holds E_in = 0, so the PC lets out no more than
+//! the new epoch's initial storage E0 (none with the paper-literal `budget = 0`): conservative. Both sides reset (the initiator at once, the partner when the first
 //! packet of the new epoch reaches it); if both switch on at the same time, both land on the same epoch
 //! number. Packet loss only delays the partner's reset; a lost link makes the initiator passive.
 
