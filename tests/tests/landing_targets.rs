@@ -325,7 +325,7 @@ fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
 /// first 7 s against no input energy (the aircraft's speed-up only feeds the ground's TDPN once it
 /// has happened): no initial storage that keeps the 0.9 s landing passive covers it.
 #[test]
-#[ignore = "R5 not met: at 0.1 s TDPA on lands at 1.082 T0 (43.05 / 39.79 s) with desired-speed differences of 0.97 / 2.11 m/s RMS (the ground vehicle's initial command needs ~290 kJ the link never supplies; README)"]
+#[ignore = "R5 not met: at 0.1 s TDPA on lands at 1.074 T0 (42.74 / 39.79 s) with desired-speed differences of 0.97 / 2.05 m/s RMS (the ground vehicle's initial command needs ~290 kJ the link never supplies; README)"]
 fn at_0_1_s_tdpa_is_negligible() {
     let (off, on) = (&still(false)[0], &still(true)[0]);
     let t0 = t0();
@@ -343,7 +343,7 @@ fn at_0_1_s_tdpa_is_negligible() {
 /// spends E0 while the gap closes, and its PC acts on 18 % of the steps at 0.9 s (the ground's on
 /// 17 %; far more with the paper-literal accounting, `budget = 0`).
 #[test]
-#[ignore = "R6 not met with the default initial storage: PC duty 18 % (aircraft) / 17 % (ground) at 0.9 s in still air (README)"]
+#[ignore = "R6 not met with the default initial storage: PC duty 18 % (aircraft) / 16 % (ground) at 0.9 s in still air (README)"]
 fn at_0_9_s_the_pc_acts_permanently() {
     let r = &still(true)[8];
     assert!(
@@ -584,8 +584,8 @@ fn fig11_grows_before_switch_on() {
 
 /// R7 as the paper shows Fig. 11 (default 2-D port), its second half: after the switch-on each 15 s
 /// window's peak |y_rel| is at most 0.7 times the previous window's until it is below 0.3 m, and over
-/// [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Measured: 8.71 m in [30, 45) s, then 0.24,
-/// 0.10 and 0.13 m; |x_rel| 0.23 m over [75, 90) s (the PC's flow-scaling path; with the admittance
+/// [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Measured: 8.73 m in [30, 45) s, then 0.12,
+/// 0.07 and 0.05 m; |x_rel| 0.24 m over [75, 90) s (the PC's flow-scaling path; with the admittance
 /// path, `pc_path = 0`, a 0.85 m lateral cycle remains).
 #[test]
 fn fig11_converges_after_switch_on() {
@@ -661,11 +661,10 @@ fn turbulent_study(seeds: std::ops::RangeInclusive<i64>) -> Vec<Run> {
 
 /// Touchdown target 1: light turbulence (`fig9.ssv`), TDPA on, 9 delays x seeds 1-5: at least 43 of
 /// the 45 runs succeed (the flare's climb-rate loop, the touchdown commit rule, ground effect). Not
-/// met: 39 of 45; seed 2 touches down at 0.52-0.57 m/s at 0.1-0.4 s, seed 3 at 0.507 m/s at 0.7 s,
-/// seed 5 at 0.68 m/s after two retries at 0.9 s (40 of 45 with the PC's admittance path, `pc_path = 0`;
-/// README, Touchdown).
+/// met: 40 of 45; seed 2 touches down at 0.56-0.59 m/s at 0.2-0.5 s and at 0.62 m/s after one retry at
+/// 0.8 s (40 of 45 with the PC's admittance path, `pc_path = 0`; README, Touchdown).
 #[test]
-#[ignore = "not met: 39 of 45 succeed (sinks 0.52-0.57 m/s at 0.1-0.4 s seed 2, 0.507 m/s at 0.7 s seed 3, 0.68 m/s after two retries at 0.9 s seed 5); 45 of 45 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent; README, Touchdown"]
+#[ignore = "not met: 40 of 45 succeed (seed 2 sinks at 0.56-0.59 m/s at 0.2-0.5 s and at 0.62 m/s after one retry at 0.8 s); 43 of 45 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (13.2 s); README, Touchdown"]
 fn light_turbulence_at_least_43_of_45_runs_succeed() {
     let runs = turbulent_cell(1..=5);
     let tab = table(&runs);
@@ -705,12 +704,12 @@ fn wilson_interval_matches_a_hand_value() {
 /// 1001-1207, which no other test uses; delays 0.1-0.9 s in turn, light turbulence, TDPA on): the
 /// Wilson 95 % lower bound of the success rate is at least 0.90. Independent seeds, because the Wilson
 /// interval assumes independent runs (with one seed per cycle of nine delays, one gust fails a seed at
-/// several delays). Not met: 179 of 207 succeed (0.865, interval 0.811-0.905): 26 touch down outside
-/// the limits (24 on the sink) and 2 need a second retry. The seed sets from 2001, 3001 and 4001 give
-/// 184, 175 and 179; the 828 runs together 0.866 (0.841-0.887; 0.885 with the PC's admittance path),
+/// several delays). Not met: 179 of 207 succeed (0.865, interval 0.811-0.905): 24 touch down outside
+/// the limits (22 on the sink) and 4 need a second retry. The seed sets from 2001, 3001 and 4001 give
+/// 189, 178 and 181; the 828 runs together 0.878 (0.854-0.899; 0.868 with the PC's admittance path),
 /// while a lower bound of 0.90 from 207 runs needs a rate of about 0.94 (docs/touchdown_study.md).
 #[test]
-#[ignore = "not met: 179 of 207 succeed, Wilson 95 % lower bound 0.811 (< 0.90); 828 runs on four seed sets give 0.866 (0.841-0.887): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (docs/touchdown_study.md, README)"]
+#[ignore = "not met: 179 of 207 succeed, Wilson 95 % lower bound 0.811 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (13.2 s) (docs/touchdown_study.md, README)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_study(1001..=1207);
     let n = runs.iter().filter(|r| success(r)).count();
