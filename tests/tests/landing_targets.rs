@@ -319,7 +319,7 @@ fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
 
 /// R5 (paper Fig. 10, top): at 0.1 s the PO/PC is almost negligible: TDPA on lands within 1.05 T0 and
 /// each vehicle's desired ground speed after the PC differs from the TDPA-off one by less than
-/// 0.3 m/s RMS over [0, min(t_td on, t_td off)]. Not met (README): 1.082 T0, 0.97 / 2.11 m/s. The
+/// 0.3 m/s RMS over [0, min(t_td on, t_td off)]. Not met (README): 1.074 T0, 0.97 / 2.05 m/s. The
 /// ground vehicle's first cooperative command (braking to 13.9 m/s and turning 21 deg towards the
 /// aircraft) has a predicted output power of about 90 kW at its effort slopes, about 290 kJ over the
 /// first 7 s against no input energy (the aircraft's speed-up only feeds the ground's TDPN once it
@@ -341,7 +341,7 @@ fn at_0_1_s_tdpa_is_negligible() {
 
 /// R6: at 0.9 s the PC acts permanently (duty > 30 %). Not met with the initial storage: the aircraft
 /// spends E0 while the gap closes, and its PC acts on 18 % of the steps at 0.9 s (the ground's on
-/// 17 %; far more with the paper-literal accounting, `budget = 0`).
+/// 16 %; far more with the paper-literal accounting, `budget = 0`).
 #[test]
 #[ignore = "R6 not met with the default initial storage: PC duty 18 % (aircraft) / 16 % (ground) at 0.9 s in still air (README)"]
 fn at_0_9_s_the_pc_acts_permanently() {
