@@ -44,7 +44,8 @@ actually happened, independently of the Tdpa FMU's own observer:
     step dT = the communication step. Port `port = 0` (the paper's scalar port):
     P_out = f (V_des - v_land). Port `port = 1` (2-D): P_out = f_vec . (V_des cos chi_des - v_land,
     V_des sin chi_des) with f_vec = f e_t(chi) + f_lat e_n(chi), chi the vehicle's actual course at the
-    start of the step. With `effort_mode = 1` the vehicle's trim effort is subtracted from f.
+    start of the step. With `effort_mode = 1` the vehicle's trim effort at the start of the step (the
+    command's own step) is subtracted from f.
   - E_in(k - T): the producer's input energy (eq. 6) as it reached the consumer: the consumer's held
     received value `tdpa_x.E_in` (the newest packet's value, held through loss). Independently, the
     producer's recorded `e_in` series is carried over the link offline (a packet every `send_period` on
@@ -55,7 +56,11 @@ actually happened, independently of the Tdpa FMU's own observer:
     the shifted series is reported too. The producer's e_in is the FMU's eq. 6 with the partner's
     effort as its packet carries it, the effort the partner's vehicle applied over its previous step
     (`tdpa_x.f_sent`, `fx_sent`, `fy_sent`, from the same applied outputs as above), so the credit
-    rests on applied quantities too; this tool takes it from the recording and does not recompute it.
+    rests on applied quantities too. When recorded (`--run` records them), both links of that chain
+    are checked: the consumer's packet effort must be the effort its vehicle applied (the one E_out
+    uses, one row later), and the producer's e_in must be eq. 6, dT sum max(P_in, 0), on the effort it
+    received (`f_r`; 2-D `fx_r`, `fy_r`) and its own vehicle's flow (`V_k`; `vx`, `vy`), restarted at
+    each of its epochs.
   - E0: the initial storage of the consumed TDPN (`tdpa_x.E0`, the energy-tank reading of passivity
     E_out - E_in <= E0) when the run used `budget = 1`; it is a definition of the run, taken from the
     FMU, constant over an epoch (the FMU fixes it at the epoch's first step with the partner's data,
@@ -382,10 +387,49 @@ def check_tdpn(spec, c, p, opts):
     for r in range(1, n):
         if start[r] == r:
             acc = 0.0
-        pw = output_power(port, v_land, f_app[r] - trim[r], f_lat[r], chi[r - 1], V[r], X[r])
+        # The trim subtracted is the one of the command's own step (row r - 1), as the FMU does, like
+        # the course at the start of the step.
+        pw = output_power(port, v_land, f_app[r] - trim[r - 1], f_lat[r], chi[r - 1], V[r], X[r])
         if pw > 0.0:
             acc += (h if r < n - 1 else p["h_last"]) * pw
         e_out[r] = acc
+
+    # The credit side, when recorded. (a) The packet of the consumer carries the effort its vehicle
+    # applied over the previous step (the one E_out above uses): the row-r effort with the course and
+    # trim of row r - 1 is the consumer's packet effort of row r + 1. (b) The producer's e_in is eq. 6 on
+    # what it received and its own vehicle's flow: restarted at each of its epochs from the recorded
+    # value, the sum of dT max(P_in, 0) must reproduce it.
+    d_pkt, t_pkt, n_pkt = None, None, 0
+    fs = c.get(f"{cons}.f_sent")
+    fxs, fys = c.get(f"{cons}.fx_sent"), c.get(f"{cons}.fy_sent")
+    if fs is not None and (port == 0 or (fxs is not None and fys is not None)):
+        d_pkt = 0.0
+        for r in range(1, n - 1):
+            if not (ep[r + 1] == ep[r] == ep[r - 1]):
+                continue
+            f = f_app[r] - trim[r - 1]
+            d = abs(fs[r + 1] - f)
+            if port == 1:
+                sn, cs = math.sin(chi[r - 1]), math.cos(chi[r - 1])
+                d = max(d, abs(fxs[r + 1] - (f * cs - f_lat[r] * sn)), abs(fys[r + 1] - (f * sn + f_lat[r] * cs)))
+            n_pkt += 1
+            if d > d_pkt or t_pkt is None:
+                d_pkt, t_pkt = d, t[r + 1]
+    d_ein, t_ein = None, None
+    pp, pvl = p[prod]["port"], p[prod]["v_land"]
+    rcv = [c.get(f"{prod}.{k}") for k in (("f_r", "V_k") if pp == 0 else ("fx_r", "fy_r", "vx", "vy"))]
+    if all(x is not None for x in rcv):
+        e_rec, ep_p = c[f"{prod}.e_in"], c[f"{prod}.epoch"]
+        d_ein, acc = 0.0, e_rec[0]
+        for r in range(1, n):
+            if ep_p[r] != ep_p[r - 1]:
+                acc = e_rec[r]
+                continue
+            pin = rcv[0][r] * (rcv[1][r] - pvl) if pp == 0 else rcv[0][r] * (rcv[2][r] - pvl) + rcv[1][r] * rcv[3][r]
+            acc += h * max(pin, 0.0)
+            d = abs(acc - e_rec[r])
+            if d > d_ein or t_ein is None:
+                d_ein, t_ein = d, t[r]
 
     # Delayed input energy by shifting the producer's series over the link.
     sched = {"delay": p[spec["link"]]["delay"]}
@@ -450,6 +494,8 @@ def check_tdpn(spec, c, p, opts):
     ok_margin = verdict_margin >= -opts.eps
     ok_fmu = d_fmu <= opts.agree_tol
     ok_shift = (not ideal) or d_shift <= opts.agree_tol
+    ok_pkt = d_pkt is None or d_pkt <= opts.agree_tol
+    ok_ein = d_ein is None or d_ein <= opts.agree_tol
     last = judged[-1]
     final = {
         "t": t[last], "E_in_received": E_in[last], "E_in_shifted": e_shift[last], "E0": e0[last],
@@ -470,6 +516,12 @@ def check_tdpn(spec, c, p, opts):
     if not ok_shift:
         failures.append(f"shifted {prod}.e_in disagrees with {cons}.E_in by {d_shift:.3g} J "
                         f"> {opts.agree_tol:g} J")
+    if not ok_pkt:
+        failures.append(f"{cons}'s packet effort differs from its vehicle's applied effort by {d_pkt:.3g} N "
+                        f"> {opts.agree_tol:g} N")
+    if not ok_ein:
+        failures.append(f"{prod}.e_in differs from eq. 6 on its received effort and flow by {d_ein:.3g} J "
+                        f"> {opts.agree_tol:g} J")
     res.update(
         min_margin_e0=min_e0, t_min_margin_e0=t_e0,
         min_margin_no_e0=min_lit, t_min_margin_no_e0=t_lit,
@@ -479,6 +531,8 @@ def check_tdpn(spec, c, p, opts):
         min_margin_after_first_output=min_moved, t_min_margin_after_first_output=t_moved,
         fmu_margin_max_diff=d_fmu, t_fmu_margin_max_diff=t_fmu, fmu_margin_compared=n_cmp,
         shift_max_diff=d_shift, t_shift_max_diff=t_dshift,
+        packet_effort_max_diff=d_pkt, t_packet_effort_max_diff=t_pkt, packet_effort_compared=n_pkt,
+        producer_e_in_max_diff=d_ein, t_producer_e_in_max_diff=t_ein,
         final=final, failures=failures, passed=not failures,
     )
     return res
@@ -507,7 +561,11 @@ def needed_columns(port, mode, budget):
     return out
 
 
-OPTIONAL_COLUMNS = [f"{s['consumer']}.{k}" for s in TDPNS for k in ("E_out", "E_out_sent", "E_pc", "pc_active")]
+OPTIONAL_COLUMNS = ([f"{s['consumer']}.{k}" for s in TDPNS for k in ("E_out", "E_out_sent", "E_pc", "pc_active")]
+                    # The credit side: the effort the consumer's packet carries, and what the producer
+                    # received and its vehicle's flow (its input energy, eq. 6, recomputed).
+                    + [f"{s['consumer']}.{k}" for s in TDPNS for k in ("f_sent", "fx_sent", "fy_sent")]
+                    + [f"{s['producer']}.{k}" for s in TDPNS for k in ("f_r", "fx_r", "fy_r", "vx", "vy", "V_k")])
 
 
 def param_columns():
@@ -674,6 +732,17 @@ def print_report(rep, out=None):
         tt = r["t_fmu_margin_max_diff"]
         line(f"offline vs {r['consumer']}.margin", f"worst |diff| {r['fmu_margin_max_diff']:.3g} J"
              f"{'' if tt is None else f' at t = {tt:g} s'} ({r['fmu_margin_compared']} steps)")
+        if r.get("packet_effort_max_diff") is None:
+            line(f"{r['consumer']}'s packet effort", "not recorded (f_sent, fx_sent, fy_sent): not checked")
+        else:
+            line(f"{r['consumer']}'s packet effort", f"vs its applied effort: worst |diff| "
+                 f"{r['packet_effort_max_diff']:.3g} N at t = {r['t_packet_effort_max_diff']:g} s "
+                 f"({r['packet_effort_compared']} steps)")
+        if r.get("producer_e_in_max_diff") is None:
+            line(f"{r['producer']}.e_in (eq. 6)", "received effort or flow not recorded: not checked")
+        else:
+            line(f"{r['producer']}.e_in (eq. 6)", f"vs recomputed from its received effort and flow: worst "
+                 f"|diff| {r['producer_e_in_max_diff']:.3g} J at t = {r['t_producer_e_in_max_diff']:g} s")
         w(f"  verdict: {'PASS' if r['passed'] else 'FAIL'}")
         if r["failures"]:
             w(": " + "; ".join(r["failures"]))

@@ -63,6 +63,10 @@ def test_a_real_tdpa_on_run_passes_and_agrees_with_the_fmu(run):
         assert r["fmu_margin_max_diff"] <= 1e-6, r
         # ... and the producer's e_in carried over the 0.5 s link is the consumer's held E_in.
         assert r["shift_max_diff"] <= 1e-6, r
+        # The credit side: the consumer's packet carries its applied effort, and the producer's e_in is
+        # eq. 6 on what it received.
+        assert r["packet_effort_compared"] >= 3990 and r["packet_effort_max_diff"] <= 1e-9, r
+        assert r["producer_e_in_max_diff"] <= 1e-6, r
         f = r["final"]
         assert f["margin"] == pytest.approx(f["E_in_received"] + f["E0"] - f["E_out_applied"], abs=1e-9)
     # The ground vehicle really consumed energy from its TDPN in these 40 s: the check is not vacuous.
@@ -96,6 +100,56 @@ def test_an_applied_effort_scaled_up_fails(run, tmp_path, capsys):
     assert any(m.startswith("margin") for m in ag["failures"])
     # The FMU's margin was computed with the true effort: the disagreement is reported too.
     assert ag["fmu_margin_max_diff"] > 1.0
+
+
+def test_a_packet_effort_other_than_the_applied_one_fails(run, tmp_path, capsys):
+    _, out_csv, rep = run
+    header, rows = read(out_csv)
+    # The aircraft's packet says 20 % more effort than the aircraft applied (a predicted effort with a
+    # model error would): the ground's input energy would be credited on it.
+    cols = [header.index(f"tdpa_a.{k}") for k in ("f_sent", "fx_sent", "fy_sent")]
+    for row in rows:
+        for i in cols:
+            row[i] = repr(1.2 * float(row[i]))
+    bad = tmp_path / "packet.csv"
+    write(bad, header, rows)
+    out_json = tmp_path / "packet.json"
+    pj = params(rep, tmp_path / "params.json")
+    capsys.readouterr()
+    assert passivity_check.main([str(bad), "--params-json", pj, "--json", str(out_json)]) == 1
+    ga, ag = json.loads(out_json.read_text())["tdpns"]
+    assert ag["passed"], "the ground's TDPN was not touched"
+    assert not ga["passed"] and ga["packet_effort_max_diff"] > 1.0
+    assert any("packet effort differs" in m for m in ga["failures"]), ga["failures"]
+
+
+def test_a_producer_input_energy_other_than_eq_6_fails(run, tmp_path, capsys):
+    _, out_csv, rep = run
+    header, rows = read(out_csv)
+    i = header.index("tdpa_g.e_in")
+    for row in rows:
+        row[i] = repr(1.1 * float(row[i]))
+    bad = tmp_path / "e_in.csv"
+    write(bad, header, rows)
+    out_json = tmp_path / "e_in.json"
+    pj = params(rep, tmp_path / "params.json")
+    capsys.readouterr()
+    assert passivity_check.main([str(bad), "--params-json", pj, "--json", str(out_json)]) == 1
+    ga, ag = json.loads(out_json.read_text())["tdpns"]
+    assert ga["producer_e_in_max_diff"] > 1e-3
+    assert any("differs from eq. 6" in m for m in ga["failures"]), ga["failures"]
+
+
+def test_deviation_mode_pairs_the_applied_effort_with_the_trim_of_its_step(tmp_path):
+    # effort_mode = 1: the effort is the deviation from the vehicle's trim, which varies along the run.
+    out_json = tmp_path / "dev.json"
+    rc = passivity_check.main(["--run", "--stop-time", "40", "--set", "tdpa_a.effort_mode=1", "--set",
+                               "tdpa_g.effort_mode=1", "--json", str(out_json)])
+    rep = json.loads(out_json.read_text())
+    assert rc == 0 and rep["passed"], rep
+    for r in rep["tdpns"]:
+        assert r["fmu_margin_compared"] == 3999 and r["fmu_margin_max_diff"] <= 1e-6, r
+        assert r["packet_effort_max_diff"] <= 1e-9 and r["producer_e_in_max_diff"] <= 1e-6, r
 
 
 def test_a_wrong_link_delay_is_caught_by_the_shifted_input_energy(run, tmp_path, capsys):
