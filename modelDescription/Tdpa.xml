@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{af71ed37-fcc4-81db-9b21-081c800aa1f9}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{70cd3b9b-511a-82d1-9a6c-6baaeba7e61b}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -492,7 +492,7 @@
     <ScalarVariable name="td_settle_rate" valueReference="144" description="Rate at which h_des goes on down once it has reached h_platform - h_final_below (TOUCHDOWN, LANDED); 0 holds it at that aim point" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_sent" valueReference="145" description="Packet: effort the vehicle applied over the previous step (its f_applied; 0 before the first), for the partner&apos;s input energy (eq. 6)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_sent" valueReference="145" description="Packet: effort the vehicle applied over the previous step (its f_applied, less f_trim in deviation mode; 0 before the first of each epoch), for the partner&apos;s input energy (eq. 6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="f_lat_sent" valueReference="146" description="Packet: lateral effort the vehicle applied over the previous step" causality="output" variability="continuous" initial="calculated">

@@ -36,7 +36,7 @@ macro_rules! lane {
 /// input energy that must cross the channel (eqs. 8, 9, 12, 13; `docs/tdpa-design.md` pitfall c), `epoch`
 /// the coordinated energy-account reset counter (`docs/tdpa-reduced-study.md`, finding 6), `f_lat` the
 /// lateral effort of the 2-D port (finding 5); `aux1`, `aux2` the 2-D port's effort vector (the
-/// TDPA's `fx_pred`, `fy_pred`, N); `aux3..aux5` are spare (e.g. an effort slope, finding 3).
+/// TDPA's `fx_sent`, `fy_sent`: the vector its vehicle applied over the previous step, N); `aux3..aux5` are spare (e.g. an effort slope, finding 3).
 pub const LANES: [Lane; N_LANES] = [
     lane!("x", "m", "position x"),
     lane!("y", "m", "position y"),

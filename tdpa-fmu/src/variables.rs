@@ -599,8 +599,8 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
     // Declared last so that every earlier value reference stays.
     t.output(
         "f_sent",
-        "Packet: effort the vehicle applied over the previous step (its f_applied; 0 before the \
-        first), for the partner's input energy (eq. 6)",
+        "Packet: effort the vehicle applied over the previous step (its f_applied, less f_trim in \
+        deviation mode; 0 before the first of each epoch), for the partner's input energy (eq. 6)",
         |m| m.y.f_sent,
     )
     .unit("N");

@@ -751,9 +751,8 @@ fn state_save_and_restore_is_bitwise() {
     assert_eq!(a, b);
 }
 
-/// The packet's effort (`f_sent`, `fx_sent`, `fy_sent`, `f_lat_sent`) is the effort the vehicle
-/// applied over the previous step, not the model's prediction: the partner's input energy (eq. 6)
-/// then rests on applied quantities even when the effort model is wrong. None before the first.
+/// In deviation mode (`effort_mode = 1`) the effort is the deviation from the vehicle's trim: the
+/// applied effort of a step is reduced by the trim that step's command was sized with.
 #[test]
 fn in_deviation_mode_the_applied_effort_is_reduced_by_the_trim_of_its_own_step() {
     let mut i = Fmu::new("t").inst;
@@ -783,6 +782,10 @@ fn in_deviation_mode_the_applied_effort_is_reduced_by_the_trim_of_its_own_step()
     );
 }
 
+/// The packet's effort (`f_sent`, `fx_sent`, `fy_sent`, `f_lat_sent`) is the effort the vehicle
+/// applied over the previous step, not the model's prediction: the partner's input energy (eq. 6)
+/// then rests on applied quantities even when the effort model is wrong. None before the first
+/// applied effort of an epoch.
 #[test]
 fn the_packet_carries_the_applied_effort_of_the_previous_step() {
     let mut i = instance(1, 1, &[("model_err_offset", 0.2)]);
@@ -799,20 +802,39 @@ fn the_packet_carries_the_applied_effort_of_the_previous_step() {
     for n in ["f_sent", "f_lat_sent", "fx_sent", "fy_sent"] {
         assert_eq!(i.get(n), 0.0, "{n} before the first applied effort");
     }
-    // The vehicle applies another effort than the (perturbed) model predicts.
-    let f_pred = i.get("f_pred");
-    let (fl, fn_) = (f_pred - 60.0, 25.0);
+    // The vehicle applies another effort than the (perturbed) model predicts; by the next step it
+    // has turned to another course.
+    let f_pred_1 = i.get("f_pred");
+    let (fl, fn_) = (f_pred_1 - 60.0, 25.0);
     assert_eq!(i.set("f_applied", fl), Status::Ok);
     assert_eq!(i.set("f_lat_applied", fn_), Status::Ok);
+    assert_eq!(i.set("chi", 0.3), Status::Ok);
     assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
     close(i.get("f_sent"), fl, 1e-12, "f_sent = applied");
     close(i.get("f_lat_sent"), fn_, 1e-12, "f_lat_sent = applied");
-    // The vector along / across the course the vehicle flew at the start of the applied step.
+    // The vector along / across the course the vehicle flew at the start of the applied step (0.1
+    // rad), not the course now (0.3 rad).
     let (s, c) = 0.1f64.sin_cos();
     close(i.get("fx_sent"), fl * c - fn_ * s, 1e-12, "fx_sent");
     close(i.get("fy_sent"), fl * s + fn_ * c, 1e-12, "fy_sent");
-    assert!(
-        (i.get("f_pred") - fl).abs() > 1.0,
-        "f_pred stays the prediction"
+    // Not the prediction of the step it goes with.
+    assert!((f_pred_1 - i.get("f_sent")).abs() > 50.0);
+
+    // A coordinated reset (own switch-off and on) starts a new epoch: the effort applied in the old
+    // one is not sent, so no input energy of the new epoch rests on it.
+    assert_eq!(i.set_bool("tdpa_on", false), Status::Ok);
+    assert_eq!(i.do_step(1.0 + 2.0 * DT, DT), Status::Ok);
+    assert_eq!(i.set_bool("tdpa_on", true), Status::Ok);
+    assert_eq!(i.do_step(1.0 + 3.0 * DT, DT), Status::Ok);
+    assert_eq!(i.get("epoch"), 1.0);
+    for n in ["f_sent", "f_lat_sent", "fx_sent", "fy_sent"] {
+        assert_eq!(i.get(n), 0.0, "{n} at the first step of the new epoch");
+    }
+    assert_eq!(i.do_step(1.0 + 4.0 * DT, DT), Status::Ok);
+    close(
+        i.get("f_sent"),
+        fl,
+        1e-12,
+        "f_sent once the new epoch has an applied effort",
     );
 }
