@@ -838,3 +838,50 @@ fn the_packet_carries_the_applied_effort_of_the_previous_step() {
         "f_sent once the new epoch has an applied effort",
     );
 }
+
+/// The initial storage E0 (`popc::initial_budget`) uses the effort that acts through the port: the
+/// 2-D port's full vector, the paper's scalar port only the longitudinal effort along the course (its
+/// power has no lateral term).
+#[test]
+fn the_initial_storage_uses_the_effort_of_the_port() {
+    let (chi, f, f_lat) = (0.3f64, 400.0, 300.0);
+    let e0 = |port: i32| {
+        let mut i = Fmu::new("t").inst;
+        assert_eq!(i.set_int("side", 0), Status::Ok);
+        assert_eq!(i.set_int("port", port), Status::Ok);
+        assert_eq!(i.set_int("budget", 1), Status::Ok);
+        assert_eq!(i.init(1.0, None), Status::Ok, "{:?}", i.logs());
+        own(
+            &mut i,
+            [0.0, 0.0, 20.0, 0.0, 20.0, chi, f, 300.0, f_lat, 900.0],
+        );
+        packet(
+            &mut i,
+            [0.6, 100.0, 20.0, 20.0, 0.0, 12.0, 12.0, 0.0, 0.0, 0.0],
+        );
+        assert_eq!(i.do_step(1.0, DT), Status::Ok);
+        (i.get("E0"), [i.get("x_rel_hat"), i.get("y_rel_hat")])
+    };
+    let (s, c) = chi.sin_cos();
+    let along = |v: [f64; 2], rel: [f64; 2]| (v[0] * rel[0] + v[1] * rel[1]).max(0.0);
+    let (e0_scalar, rel) = e0(0);
+    assert!(rel[0] > 50.0 && rel[1] > 5.0, "{rel:?}");
+    close(
+        e0_scalar,
+        along([f * c, f * s], rel),
+        1e-9,
+        "scalar port: longitudinal effort only",
+    );
+    let vec = [f * c - f_lat * s, f * s + f_lat * c];
+    assert!(
+        (e0_scalar - along(vec, rel)).abs() > 1.0,
+        "the lateral effort would change it"
+    );
+    let (e0_vector, rel) = e0(1);
+    close(
+        e0_vector,
+        along(vec, rel),
+        1e-9,
+        "2-D port: the full effort vector",
+    );
+}
