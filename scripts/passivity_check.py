@@ -331,11 +331,16 @@ def shifted_e_in(t, e_prod, ep_prod, ep_cons, sched, send_period):
     return out
 
 
+def effort_vector(f, f_lat, chi_act):
+    """The 2-D effort in runway axes: f along the course chi_act, f_lat across it, N."""
+    s, c = math.sin(chi_act), math.cos(chi_act)
+    return f * c - f_lat * s, f * s + f_lat * c
+
+
 def output_power(port, v_land, f, f_lat, chi_act, v, chi):
     if port == 0:
         return f * (v - v_land)
-    s, c = math.sin(chi_act), math.cos(chi_act)
-    fx, fy = f * c - f_lat * s, f * s + f_lat * c
+    fx, fy = effort_vector(f, f_lat, chi_act)
     return fx * (v * math.cos(chi) - v_land) + fy * (v * math.sin(chi))
 
 
@@ -410,8 +415,8 @@ def check_tdpn(spec, c, p, opts):
             f = f_app[r] - trim[r - 1]
             d = abs(fs[r + 1] - f)
             if port == 1:
-                sn, cs = math.sin(chi[r - 1]), math.cos(chi[r - 1])
-                d = max(d, abs(fxs[r + 1] - (f * cs - f_lat[r] * sn)), abs(fys[r + 1] - (f * sn + f_lat[r] * cs)))
+                fx, fy = effort_vector(f, f_lat[r], chi[r - 1])
+                d = max(d, abs(fxs[r + 1] - fx), abs(fys[r + 1] - fy))
             n_pkt += 1
             if d > d_pkt or t_pkt is None:
                 d_pkt, t_pkt = d, t[r + 1]
@@ -425,7 +430,10 @@ def check_tdpn(spec, c, p, opts):
             if ep_p[r] != ep_p[r - 1]:
                 acc = e_rec[r]
                 continue
-            pin = rcv[0][r] * (rcv[1][r] - pvl) if pp == 0 else rcv[0][r] * (rcv[2][r] - pvl) + rcv[1][r] * rcv[3][r]
+            if pp == 0:
+                pin = rcv[0][r] * (rcv[1][r] - pvl)
+            else:
+                pin = rcv[0][r] * (rcv[2][r] - pvl) + rcv[1][r] * rcv[3][r]
             acc += h * max(pin, 0.0)
             d = abs(acc - e_rec[r])
             if d > d_ein or t_ein is None:

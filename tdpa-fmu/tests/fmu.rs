@@ -13,9 +13,22 @@ use tdpa_fmu::Tdpa;
 const DT: f64 = 0.01;
 
 fn instance(side: i32, port: i32, params: &[(&str, f64)]) -> Instance<Tdpa> {
+    instance_with(side, port, &[], params)
+}
+
+/// [`instance`] with integer parameters too (`effort_mode`, `budget`, ...).
+fn instance_with(
+    side: i32,
+    port: i32,
+    ints: &[(&str, i32)],
+    params: &[(&str, f64)],
+) -> Instance<Tdpa> {
     let mut i = Fmu::new("t").inst;
     assert_eq!(i.set_int("side", side), Status::Ok);
     assert_eq!(i.set_int("port", port), Status::Ok);
+    for &(n, v) in ints {
+        assert_eq!(i.set_int(n, v), Status::Ok, "{n}");
+    }
     for &(n, v) in params {
         assert_eq!(i.set(n, v), Status::Ok, "{n}");
     }
@@ -755,11 +768,7 @@ fn state_save_and_restore_is_bitwise() {
 /// applied effort of a step is reduced by the trim that step's command was sized with.
 #[test]
 fn in_deviation_mode_the_applied_effort_is_reduced_by_the_trim_of_its_own_step() {
-    let mut i = Fmu::new("t").inst;
-    assert_eq!(i.set_int("side", 1), Status::Ok);
-    assert_eq!(i.set_int("port", 1), Status::Ok);
-    assert_eq!(i.set_int("effort_mode", 1), Status::Ok);
-    assert_eq!(i.init(1.0, None), Status::Ok, "{:?}", i.logs());
+    let mut i = instance_with(1, 1, &[("effort_mode", 1)], &[]);
     own(
         &mut i,
         [0.0, 0.0, 20.0, 0.0, 20.0, 0.0, 400.0, 300.0, 30.0, 900.0],
@@ -846,11 +855,7 @@ fn the_packet_carries_the_applied_effort_of_the_previous_step() {
 fn the_initial_storage_uses_the_effort_of_the_port() {
     let (chi, f, f_lat) = (0.3f64, 400.0, 300.0);
     let e0 = |port: i32| {
-        let mut i = Fmu::new("t").inst;
-        assert_eq!(i.set_int("side", 0), Status::Ok);
-        assert_eq!(i.set_int("port", port), Status::Ok);
-        assert_eq!(i.set_int("budget", 1), Status::Ok);
-        assert_eq!(i.init(1.0, None), Status::Ok, "{:?}", i.logs());
+        let mut i = instance_with(0, port, &[("budget", 1)], &[]);
         own(
             &mut i,
             [0.0, 0.0, 20.0, 0.0, 20.0, chi, f, 300.0, f_lat, 900.0],

@@ -49,6 +49,22 @@ def write(path, header, rows):
         w.writerows(rows)
 
 
+def check_doctored(run, tmp_path, capsys, name, columns, factor):
+    """The run's CSV with `columns` multiplied by `factor`, checked: (exit status, JSON report)."""
+    _, out_csv, rep = run
+    header, rows = read(out_csv)
+    cols = [header.index(c) for c in columns]
+    for row in rows:
+        for i in cols:
+            row[i] = repr(factor * float(row[i]))
+    bad, out_json = tmp_path / f"{name}.csv", tmp_path / f"{name}.json"
+    write(bad, header, rows)
+    pj = params(rep, tmp_path / "params.json")
+    capsys.readouterr()
+    rc = passivity_check.main([str(bad), "--params-json", pj, "--json", str(out_json)])
+    return rc, json.loads(out_json.read_text())
+
+
 def test_a_real_tdpa_on_run_passes_and_agrees_with_the_fmu(run):
     rc, out_csv, rep = run
     assert rc == 0 and rep["passed"]
@@ -75,25 +91,15 @@ def test_a_real_tdpa_on_run_passes_and_agrees_with_the_fmu(run):
 
 
 def test_an_applied_effort_scaled_up_fails(run, tmp_path, capsys):
-    _, out_csv, rep = run
-    header, rows = read(out_csv)
     # Ten times the ground vehicle's applied effort: ten times the output energy of its port, more than
     # the input energy it received (at the end the received energy is about 3 times the output).
-    g = rep["tdpns"][1]["final"]
+    g = run[2]["tdpns"][1]["final"]
     assert g["E_in_received"] + g["E0"] < 10 * g["E_out_applied"]
-    cols = [header.index("ugv.f_est_applied"), header.index("ugv.f_lat_est_applied")]
-    for row in rows:
-        for i in cols:
-            row[i] = repr(10 * float(row[i]))
-    bad = tmp_path / "doctored.csv"
-    write(bad, header, rows)
-    capsys.readouterr()
-    out_json = tmp_path / "doctored.json"
-    pj = params(rep, tmp_path / "params.json")
-    assert passivity_check.main([str(bad), "--params-json", pj, "--json", str(out_json)]) == 1
+    cols = ["ugv.f_est_applied", "ugv.f_lat_est_applied"]
+    rc, res = check_doctored(run, tmp_path, capsys, "doctored", cols, 10)
+    assert rc == 1
     printed = capsys.readouterr().out
     assert printed.rstrip().endswith("FAIL")
-    res = json.loads(out_json.read_text())
     ga, ag = res["tdpns"]
     assert ga["passed"], "the aircraft's TDPN was not touched"
     assert not ag["passed"] and ag["verdict_margin"] < -1.0
@@ -103,39 +109,21 @@ def test_an_applied_effort_scaled_up_fails(run, tmp_path, capsys):
 
 
 def test_a_packet_effort_other_than_the_applied_one_fails(run, tmp_path, capsys):
-    _, out_csv, rep = run
-    header, rows = read(out_csv)
     # The aircraft's packet says 20 % more effort than the aircraft applied (a predicted effort with a
     # model error would): the ground's input energy would be credited on it.
-    cols = [header.index(f"tdpa_a.{k}") for k in ("f_sent", "fx_sent", "fy_sent")]
-    for row in rows:
-        for i in cols:
-            row[i] = repr(1.2 * float(row[i]))
-    bad = tmp_path / "packet.csv"
-    write(bad, header, rows)
-    out_json = tmp_path / "packet.json"
-    pj = params(rep, tmp_path / "params.json")
-    capsys.readouterr()
-    assert passivity_check.main([str(bad), "--params-json", pj, "--json", str(out_json)]) == 1
-    ga, ag = json.loads(out_json.read_text())["tdpns"]
+    cols = [f"tdpa_a.{k}" for k in ("f_sent", "fx_sent", "fy_sent")]
+    rc, res = check_doctored(run, tmp_path, capsys, "packet", cols, 1.2)
+    assert rc == 1
+    ga, ag = res["tdpns"]
     assert ag["passed"], "the ground's TDPN was not touched"
     assert not ga["passed"] and ga["packet_effort_max_diff"] > 1.0
     assert any("packet effort differs" in m for m in ga["failures"]), ga["failures"]
 
 
 def test_a_producer_input_energy_other_than_eq_6_fails(run, tmp_path, capsys):
-    _, out_csv, rep = run
-    header, rows = read(out_csv)
-    i = header.index("tdpa_g.e_in")
-    for row in rows:
-        row[i] = repr(1.1 * float(row[i]))
-    bad = tmp_path / "e_in.csv"
-    write(bad, header, rows)
-    out_json = tmp_path / "e_in.json"
-    pj = params(rep, tmp_path / "params.json")
-    capsys.readouterr()
-    assert passivity_check.main([str(bad), "--params-json", pj, "--json", str(out_json)]) == 1
-    ga, ag = json.loads(out_json.read_text())["tdpns"]
+    rc, res = check_doctored(run, tmp_path, capsys, "e_in", ["tdpa_g.e_in"], 1.1)
+    assert rc == 1
+    ga, ag = res["tdpns"]
     assert ga["producer_e_in_max_diff"] > 1e-3
     assert any("differs from eq. 6" in m for m in ga["failures"]), ga["failures"]
 
