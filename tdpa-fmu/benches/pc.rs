@@ -6,7 +6,9 @@
 //! the held command) with a varying command and 50 W of input power against about 300 W of demanded
 //! output power, so the PC cuts every command to the energy that entered (the closed form applies);
 //! the same commands with the path reaching the lower bound (the bracketed solver); the 2-D port (the
-//! bracketed solver, for reference); and the PC off (observer only).
+//! bracketed solver, for reference); and the PC off (observer only). Each PC-active case with sigma = 0
+//! (the exact PC trusting the model) and with the FMU's default `pc_safety` sigma = 0.2 and a 2 N
+//! effort error, whose pessimistic power adds the gain, slope and effort-error terms.
 
 use std::time::Instant;
 use tdpa_fmu::popc::{Accounts, PcInput, PcSettings, pc_step};
@@ -16,7 +18,7 @@ const N: usize = 200_000;
 const REPS: usize = 7;
 const DT: f64 = 0.01;
 
-fn run(kind: PortKind, f_min: f64, enabled: bool) -> (f64, usize) {
+fn run(kind: PortKind, f_min: f64, enabled: bool, sigma: f64) -> (f64, usize) {
     let model = EffortModel {
         f: 30.0,
         f_min,
@@ -28,7 +30,10 @@ fn run(kind: PortKind, f_min: f64, enabled: bool) -> (f64, usize) {
         chi_held: 0.0,
         chi_act: 0.01,
     };
-    let settings = PcSettings::default();
+    let settings = PcSettings {
+        safety: sigma,
+        ..PcSettings::default()
+    };
     let mut acc = Accounts::default();
     let mut active = 0;
     let mut sink = 0.0;
@@ -45,7 +50,7 @@ fn run(kind: PortKind, f_min: f64, enabled: bool) -> (f64, usize) {
             dt: DT,
             enabled,
             settings: &settings,
-            f_err: 0.0,
+            f_err: if sigma > 0.0 { 2.0 } else { 0.0 },
         };
         let out = pc_step(&mut acc, std::hint::black_box(&inp));
         active += out.active as usize;
@@ -58,29 +63,36 @@ fn run(kind: PortKind, f_min: f64, enabled: bool) -> (f64, usize) {
 
 fn main() {
     println!("TDPA PO/PC step (popc::pc_step): {N} steps, {REPS} repetitions");
-    for (label, kind, f_min, enabled) in [
+    for (label, kind, f_min, enabled, sigma) in [
         (
             "scalar port, PC active, unclamped line",
             PortKind::Scalar,
             -40.0,
             true,
+            0.0,
         ),
+        ("the same, sigma 0.2", PortKind::Scalar, -40.0, true, 0.2),
         (
             "scalar port, PC active, path reaches f_min = 20 N",
             PortKind::Scalar,
             20.0,
             true,
+            0.0,
         ),
-        ("2-D port, PC active", PortKind::Vector, -40.0, true),
+        ("2-D port, PC active", PortKind::Vector, -40.0, true, 0.0),
+        ("the same, sigma 0.2", PortKind::Vector, -40.0, true, 0.2),
         (
             "scalar port, PC off (observer only)",
             PortKind::Scalar,
             -40.0,
             false,
+            0.0,
         ),
     ] {
-        let (_, active) = run(kind, f_min, enabled); // warm-up
-        let mut v: Vec<f64> = (0..REPS).map(|_| run(kind, f_min, enabled).0).collect();
+        let (_, active) = run(kind, f_min, enabled, sigma); // warm-up
+        let mut v: Vec<f64> = (0..REPS)
+            .map(|_| run(kind, f_min, enabled, sigma).0)
+            .collect();
         v.sort_by(f64::total_cmp);
         println!(
             "{label:>52}: {:7.1} ns/step best, {:7.1} median (PC active in {active} of {N} steps)",

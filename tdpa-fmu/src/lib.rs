@@ -28,7 +28,7 @@ use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
 use landing::{LandingParams, LandingSm};
 use model_error::{EffortError, EffortErrorParams};
 use popc::{Accounts, PcInput, PcPath, PcSettings, pc_step};
-use port::{Effort, EffortModel, PortKind, power_in, power_of};
+use port::{Effort, EffortModel, PortKind, held_effort_gap, power_in, power_of};
 use sensor::{SensorError, SensorParams};
 use serde::{Deserialize, Serialize};
 
@@ -646,6 +646,7 @@ impl Model for Tdpa {
         //    whatever the error of the effort model this PC sizes its command with. Before the first
         //    applied effort of an epoch the packet carries none (no input energy: the safe side).
         self.set_sent_effort(None);
+        let mut applied_prev = None;
         if let Some((dt_prev, chi_act_prev, trim_prev)) = self.s.pending_applied.take() {
             let fl = self.u.f_applied - trim_prev;
             let fn_ = self.u.f_lat_applied;
@@ -658,6 +659,7 @@ impl Model for Tdpa {
             let p = power_of(kind, &e, self.s.v_sent, self.s.chi_sent, v_land);
             self.s.acc.e_out_applied += dt_prev * p.max(0.0);
             self.set_sent_effort(Some(&e));
+            applied_prev = Some((fl, fn_));
             // The model's error on that command, measured: it bounds the next command's error when the
             // error varies slowly (offset, slope, lag), and fades so that a past transient is forgotten.
             let err = match kind {
@@ -723,6 +725,11 @@ impl Model for Tdpa {
             .s
             .model_err
             .perturb(&self.p.model_err, self.effort_model(), dt);
+        // The model's effort at the held command should continue the effort the vehicle applied with
+        // that command over the last step (up to one step of the vehicle's own drift). Their difference
+        // shows an error of the model at the held command (an offset, a lag, noise) at this step, one
+        // step before the comparison of applied and predicted effort (`f_err`) can.
+        let f_gap = applied_prev.map_or(0.0, |(fl, fn_)| held_effort_gap(kind, &model, fl, fn_));
         if !self.s.acc.e0_set && held.valid {
             self.s.acc.e0_set = true;
             if self.p.budget == 1 {
@@ -746,7 +753,8 @@ impl Model for Tdpa {
                 enabled: self.u.tdpa_on,
                 settings: &settings,
                 f_err: if self.p.pc_safety > 0.0 {
-                    self.s.f_err
+                    let e = self.s.f_err.max(f_gap);
+                    if e.is_finite() { e } else { self.s.f_err }
                 } else {
                     0.0
                 },

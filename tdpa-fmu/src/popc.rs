@@ -25,8 +25,9 @@
 //! effort bounds (a zero slope, or a bound above zero, e.g. a minimum thrust) the path goes to the
 //! zero flow, v = λ v̂: with a constant effort that is eq. 16 literally, β = -W/(ΔT f^2).
 //!
-//! Along the path it takes the point nearest û whose pessimistic power P + sigma |P| + e |v| (see
-//! [`PcSettings::safety`], [`PcInput::f_err`]) satisfies ΔT max(P, 0) <= max(W_avail, 0),
+//! Along the path it takes the point nearest û whose pessimistic power
+//! P + sigma (|P| + |f(u) - f(u_held)| |v|) + e |v| (see [`power_pessimistic`], [`PcSettings::safety`],
+//! [`PcInput::f_err`]) satisfies ΔT max(P, 0) <= max(W_avail, 0),
 //! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied)(k - 1): a scan from û brackets the crossing, a safeguarded
 //! regula falsi refines it keeping P(lo) <= target, so the inequality holds as evaluated in floating
 //! point. No cap is applied to the correction; the only steps where the target can be missed are those
@@ -171,7 +172,8 @@ pub struct PcSettings {
     /// Largest |V_0 - V_held| for the admittance path, m/s (beyond: flow-scaling path).
     pub dv_path_max: f64,
     /// Relative effort uncertainty sigma the PC allows for when it sizes a modified command: the
-    /// energy it lets out is computed with the pessimistic power P + sigma |P| (1).
+    /// energy it lets out is computed with the pessimistic power P + sigma (|P| + |f(u) - f(u_held)|
+    /// |v|) of [`power_pessimistic`] (a gain and a slope error of the effort model within 1 +- sigma).
     pub safety: f64,
     /// The path of a modified command.
     pub path: PcPath,
@@ -394,8 +396,11 @@ fn largest_feasible(p: impl Fn(f64) -> f64, target: f64) -> (f64, bool) {
 ///
 /// Along the path V(λ) = e + λ Δ (Δ = V̂ - e) the flow is y(λ) = y_0 + λ Δ (y_0 = e - v_land) and the
 /// effort on the line F(λ) = F_0 + λ b Δ (F_0 = f + b (e - V_held)), so P(λ) = F(λ) y(λ) is the
-/// quadratic A λ² + B λ + C with A = b Δ², B = b Δ y_0 + Δ F_0, C = F_0 y_0. Where P >= 0 and y keeps
-/// the sign s of y(1), the pessimistic power is (1 + σ) P + e_f s y, a quadratic g(λ) + target; its
+/// quadratic A λ² + B λ + C with A = b Δ², B = b Δ y_0 + Δ F_0, C = F_0 y_0. The slope term of
+/// [`power_pessimistic`] is σ |F(λ) - f_h| |y| with f_h the effort at the held command; F(λ) - f_h =
+/// G_0 + λ b Δ (G_0 = F_0 - f_h) keeps the sign s_2 of its value at λ = 1 over the bracket where
+/// checked below. Where P >= 0 and y keeps the sign s of y(1), the pessimistic power is then
+/// (1 + σ) P + σ s s_2 (G_0 + λ b Δ)(y_0 + λ Δ) + e_f s y, a quadratic g(λ) + target; its
 /// largest root λ* < 1 is the crossing nearest the unmodified command, and the one the bracketed
 /// solver finds, when the pessimistic power increases over the solver's bracket (below). The
 /// root is taken with the cancellation-free form of the quadratic formula (Press et al., Numerical
@@ -427,12 +432,15 @@ fn closed_form_scalar(
     let y0 = e - v_land;
     let f0 = line(e);
     let s = if v_hat - v_land >= 0.0 { 1.0 } else { -1.0 };
+    let g0 = f0 - model.long(model.v_held);
+    let s2 = if g0 + b * d >= 0.0 { 1.0 } else { -1.0 };
     let (a_, b_, c_) = (b * d * d, b * d * y0 + d * f0, f0 * y0);
     let k = 1.0 + sigma;
+    let ks = sigma * s * s2;
     let (a2, a1, a0) = (
-        k * a_,
-        k * b_ + f_err * s * d,
-        k * c_ + f_err * s * y0 - target,
+        k * a_ + ks * b * d * d,
+        k * b_ + ks * (g0 * d + b * d * y0) + f_err * s * d,
+        k * c_ + ks * g0 * y0 + f_err * s * y0 - target,
     );
     let disc = a1 * a1 - 4.0 * a2 * a0;
     // g(1) <= 0: the unmodified command fits (the trigger allows for eps); the solver says so exactly.
@@ -452,9 +460,10 @@ fn closed_form_scalar(
         return None;
     }
     // The scan sample of `largest_feasible` just below λ* (its bracket's lower end). On [lo, 1] the
-    // line is unclamped, P increases (its vertex at or below lo) and s y does not decrease and stays
-    // >= 0, so the pessimistic power increases (P + σ|P| increases with P for σ < 1): λ* is the only
-    // crossing in the bracket, the one the bracketed solver converges to.
+    // line is unclamped, P increases (its vertex at or below lo), s y does not decrease and stays
+    // >= 0, and so does s_2 (F - f_h), so the pessimistic power increases (P + σ|P| increases with P
+    // for σ < 1; the slope term is a product of two non-negative non-decreasing factors): λ* is the
+    // only crossing in the bracket, the one the bracketed solver converges to.
     let lo = if lambda >= 1.0 / SCAN as f64 {
         (lambda * SCAN as f64).floor() / SCAN as f64
     } else {
@@ -473,7 +482,8 @@ fn closed_form_scalar(
         || vertex > lo
         || pl < 0.0
         || s * (y0 + lo * d) < 0.0
-        || (f_err > 0.0 && s * d < 0.0)
+        || ((f_err > 0.0 || sigma > 0.0) && s * d < 0.0)
+        || (sigma > 0.0 && (s2 * b * d < 0.0 || s2 * (g0 + lo * b * d) < 0.0))
         || p(lo) > target
     {
         return None;
@@ -503,8 +513,10 @@ pub struct PcInput<'a> {
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
     pub settings: &'a PcSettings,
-    /// Effort error the PC allows for on top of the relative one (the model error measured on the
-    /// recent commands), N: the pessimistic power adds f_err |v|.
+    /// Effort error the PC allows for on top of the relative one, N: the pessimistic power adds
+    /// f_err |v|. The FMU passes the larger of the model error measured on the recent commands and
+    /// the gap between the model's effort at the held command and the effort applied with it
+    /// ([`crate::port::held_effort_gap`]): an error at the held command (offset, lag, noise).
     pub f_err: f64,
 }
 

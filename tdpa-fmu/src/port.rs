@@ -177,10 +177,19 @@ pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64)
     }
 }
 
-/// Pessimistic output-port power P + sigma |P|, W: the largest power the command (v, chi) can have
-/// when the effort the vehicle applies is its model's scaled by a factor within [1 - sigma, 1 + sigma]
-/// (a slope or gain error of the model). It keeps the sign of P, so the set of commands with no output
-/// power is the same for every sigma < 1. sigma = 0 is [`power_out`].
+/// Pessimistic output-port power of command u = (v, chi), W: the largest power the command can have
+/// when the effort the vehicle applies is
+///   f_a(u) = s_1 f(u) + (s_2 - 1) (f(u) - f(u_held)),   s_1, s_2 in [1 - sigma, 1 + sigma],
+/// with f the model's effort through the port ([`EffortModel::port_vector`]) and u_held the held
+/// command: a gain error of the whole effort (s_1) and an error of its slopes, the change of effort with
+/// the command (s_2). With the flow y(u), P_a = s_1 P + (s_2 - 1) (f(u) - f(u_held)) . y, so
+///   P_a <= P + sigma |P| + sigma |f(u) - f(u_held)| |y|.
+/// A gain error alone is the term sigma |P| (it keeps the sign of P); a slope error alone vanishes at
+/// the held command and grows with the command's change, which is where a modified command that
+/// leaves the held one by a large step is exposed (on the 2-D port the lateral effort changes by
+/// hundreds of newtons for a few centiradians of course). Zero flow gives zero, so the flow-scaling
+/// path's end meets every target >= 0. sigma = 0 is [`power_out`]. An error of the effort at the held
+/// command itself (an offset, a lag) is not covered here: the PC adds it as e |y| ([`crate::popc`]).
 pub fn power_pessimistic(
     kind: PortKind,
     m: &EffortModel,
@@ -190,7 +199,26 @@ pub fn power_pessimistic(
     sigma: f64,
 ) -> f64 {
     let p = power_out(kind, m, v, chi, v_land);
-    p + sigma * p.abs()
+    if sigma == 0.0 {
+        return p;
+    }
+    let f = m.port_vector(kind, v, chi);
+    let f_h = m.port_vector(kind, m.v_held, m.chi_held);
+    let fl = flow_out(kind, v, chi, v_land);
+    p + sigma * (p.abs() + (f[0] - f_h[0]).hypot(f[1] - f_h[1]) * fl[0].hypot(fl[1]))
+}
+
+/// Gap between the model's effort at the held command and the effort the vehicle applied with that
+/// command over the last step (longitudinal `f_applied`, lateral `f_lat_applied`), N. With an exact
+/// model it is the vehicle's own drift over one step; an error of the model at the held command (an
+/// offset, a lag, noise) adds to it at once, a step before the comparison of the applied effort with
+/// the prediction can show it. The scalar port compares the longitudinal effort only.
+pub fn held_effort_gap(kind: PortKind, m: &EffortModel, f_applied: f64, f_lat_applied: f64) -> f64 {
+    let dl = m.long(m.v_held) - f_applied;
+    match kind {
+        PortKind::Scalar => dl.abs(),
+        PortKind::Vector => dl.hypot(m.f_lat - f_lat_applied),
+    }
 }
 
 /// Same as [`power_out`] for an effort that is already known (e.g. the vehicle's applied effort), W.
@@ -214,6 +242,87 @@ pub fn power_in(kind: PortKind, partner: &Effort, v_k: f64, vx: f64, vy: f64, v_
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A vehicle with a strong lateral effort (the ground vehicle's course loop: hundreds of newtons
+    /// for a few centiradians) whose applied effort is s_1 f(u) + (s_2 - 1)(f(u) - f(u_held)): the
+    /// pessimistic power bounds the applied power for every gain and slope factor within 1 +- sigma;
+    /// without its slope term a command near zero modelled power is exposed to the slope error.
+    #[test]
+    fn the_pessimistic_power_bounds_gain_and_slope_errors() {
+        let m = EffortModel {
+            f: 488.0,
+            f_min: f64::NEG_INFINITY,
+            f_max: f64::INFINITY,
+            df_dv: 660.0,
+            v_held: 20.0,
+            f_lat: 0.0,
+            df_lat_dchi: 26000.0,
+            chi_held: 0.0,
+            chi_act: 0.0,
+        };
+        let (sigma, v_land) = (0.2, 20.0);
+        let applied_power = |v: f64, chi: f64, s1: f64, s2: f64| {
+            let (f, f_h) = (m.vector(v, chi), m.vector(m.v_held, m.chi_held));
+            let fl = flow_out(PortKind::Vector, v, chi, v_land);
+            (0..2)
+                .map(|i| (s1 * f[i] + (s2 - 1.0) * (f[i] - f_h[i])) * fl[i])
+                .sum::<f64>()
+        };
+        let mut r = fmi2_export::rng::Rng::new(7);
+        let mut worst_without = f64::INFINITY;
+        for _ in 0..2000 {
+            let v = 18.0 + 4.0 * r.uniform();
+            let chi = 0.03 * (2.0 * r.uniform() - 1.0);
+            let pess = power_pessimistic(PortKind::Vector, &m, v, chi, v_land, sigma);
+            let p = power_out(PortKind::Vector, &m, v, chi, v_land);
+            for (s1, s2) in [
+                (0.8, 0.8),
+                (0.8, 1.2),
+                (1.2, 0.8),
+                (1.2, 1.2),
+                (1.0, 1.2),
+                (1.0, 0.8),
+            ] {
+                let pa = applied_power(v, chi, s1, s2);
+                assert!(
+                    pa <= pess + 1e-9 * pess.abs().max(1.0),
+                    "{v} {chi}: {pa} > {pess}"
+                );
+                worst_without = worst_without.min(p + sigma * p.abs() - pa);
+            }
+        }
+        assert!(worst_without < -10.0, "{worst_without}");
+        // Zero flow: zero, whatever sigma (the flow-scaling path's end).
+        assert_eq!(
+            power_pessimistic(PortKind::Vector, &m, v_land, 0.0, v_land, sigma),
+            0.0
+        );
+    }
+
+    #[test]
+    fn the_held_effort_gap_shows_an_error_at_the_held_command() {
+        let m = EffortModel {
+            f: 300.0,
+            f_min: f64::NEG_INFINITY,
+            f_max: f64::INFINITY,
+            df_dv: 600.0,
+            v_held: 19.5,
+            f_lat: -120.0,
+            df_lat_dchi: 20000.0,
+            chi_held: -0.01,
+            chi_act: 0.05,
+        };
+        // An exact model continues the applied effort: no gap.
+        assert_eq!(held_effort_gap(PortKind::Vector, &m, 300.0, -120.0), 0.0);
+        // A model 40 N high and 30 N to the side of what was applied.
+        let g = held_effort_gap(PortKind::Vector, &m, 260.0, -150.0);
+        assert!((g - 50.0).abs() < 1e-12, "{g}");
+        // The scalar port compares the longitudinal effort only.
+        assert!((held_effort_gap(PortKind::Scalar, &m, 260.0, -150.0) - 40.0).abs() < 1e-12);
+        // A held effort beyond a bound is the clamped one.
+        let c = EffortModel { f_max: 280.0, ..m };
+        assert!((held_effort_gap(PortKind::Scalar, &c, 260.0, 0.0) - 20.0).abs() < 1e-12);
+    }
 
     #[test]
     fn wrap_pi_range() {

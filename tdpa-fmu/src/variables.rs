@@ -156,9 +156,10 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
     .range(0.0, 1e9);
     t.parameter(
         "pc_safety",
-        "Relative effort uncertainty sigma of the PC: a modified command is sized with the power P \
-        + sigma |P| + e |v|, e the effort error measured on the recent commands (0 = trust the \
-        model exactly)",
+        "Relative effort uncertainty sigma of the PC: a modified command u is sized with the power P \
+        + sigma (|P| + |f(u) - f(u_held)| |v|) + e |v|, e the larger of the effort error measured on \
+        the recent commands and the gap between the model's effort at the held command and the one \
+        applied with it (0 = trust the model exactly)",
         fmi2_export::field!(p.pc_safety),
     )
     .unit("1")

@@ -41,8 +41,8 @@ def test_default_landing_title_verdict_and_png(tmp_path):
     col = plot_landing.read_csv(csv)
     assert plot_landing.title(col) == "Landing: 0.5 s one-way delay, TDPA on, turbulence none (seed 1)"
     t_td, text = plot_landing.verdict(col)
-    assert t_td == pytest.approx(43.41, abs=0.01)
-    assert text.startswith("touchdown at t = 43.41 s, within limits: |dx| 0.0474 <= ")
+    assert t_td == pytest.approx(43.42, abs=0.01)
+    assert text.startswith("touchdown at t = 43.42 s, within limits: |dx| 0.0476 <= ")
     png = tmp_path / "landing.png"
     plot_landing.main(str(csv), str(png))
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

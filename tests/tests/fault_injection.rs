@@ -1,5 +1,5 @@
 //! Faults injected into the default landing (TDPA on, 0.5 s one-way delay, still air; it touches
-//! down at 43.41 s, DESCENT begins at 35.64 s): link blackouts, heavy and bursty loss, delay spikes,
+//! down at 43.42 s, DESCENT begins at 35.65 s): link blackouts, heavy and bursty loss, delay spikes,
 //! asymmetric delays, and an FMU that fails in the middle of the run. Each case states its expected
 //! outcome; in every landing case there is no crash, no touchdown outside the limits, and the
 //! passivity margin of both TDPA sides (the accounting after the PC, on the applied quantities:
@@ -14,7 +14,7 @@ use landing_master::{Options, Simulation, System};
 /// The PC's trigger threshold (J): the rounding allowance of the passivity margin.
 const EPS: f64 = 1e-6;
 /// Start of DESCENT in the default landing, s (`tdpa_a.phase` turns 2).
-const T_DESCENT: f64 = 35.64;
+const T_DESCENT: f64 = 35.65;
 
 fn system() -> &'static System {
     static SYS: OnceLock<System> = OnceLock::new();

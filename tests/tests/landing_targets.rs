@@ -319,13 +319,13 @@ fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
 
 /// R5 (paper Fig. 10, top): at 0.1 s the PO/PC is almost negligible: TDPA on lands within 1.05 T0 and
 /// each vehicle's desired ground speed after the PC differs from the TDPA-off one by less than
-/// 0.3 m/s RMS over [0, min(t_td on, t_td off)]. Not met (README): 1.074 T0, 0.97 / 2.05 m/s. The
+/// 0.3 m/s RMS over [0, min(t_td on, t_td off)]. Not met (README): 1.074 T0, 0.98 / 2.05 m/s. The
 /// ground vehicle's first cooperative command (braking to 13.9 m/s and turning 21 deg towards the
 /// aircraft) has a predicted output power of about 90 kW at its effort slopes, about 290 kJ over the
 /// first 7 s against no input energy (the aircraft's speed-up only feeds the ground's TDPN once it
 /// has happened): no initial storage that keeps the 0.9 s landing passive covers it.
 #[test]
-#[ignore = "R5 not met: at 0.1 s TDPA on lands at 1.074 T0 (42.74 / 39.79 s) with desired-speed differences of 0.97 / 2.05 m/s RMS (the ground vehicle's initial command needs ~290 kJ the link never supplies; README)"]
+#[ignore = "R5 not met: at 0.1 s TDPA on lands at 1.074 T0 (42.74 / 39.79 s) with desired-speed differences of 0.98 / 2.05 m/s RMS (the ground vehicle's initial command needs ~290 kJ the link never supplies; README)"]
 fn at_0_1_s_tdpa_is_negligible() {
     let (off, on) = (&still(false)[0], &still(true)[0]);
     let t0 = t0();
@@ -425,16 +425,56 @@ fn passivity_holds_in_the_turbulence_seeds_where_thrust_limits_act() {
             })
             .collect(),
     );
-    let tab = table(&runs);
+    assert_passive_on_the_platform(&runs, "R8");
+}
+
+/// Every run is passive on the applied quantities (margin >= -eps on both sides) and reaches the
+/// platform without a crash; `what` names the target in the message, with the table of all runs.
+fn assert_passive_on_the_platform(runs: &[Run], what: &str) {
+    let tab = table(runs);
     eprintln!("{tab}");
-    for r in &runs {
+    for r in runs {
         assert!(
             r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
-            "R8 {}\n{tab}",
+            "{what} {}\n{tab}",
             r.label
         );
-        assert!(r.touchdown && !r.crashed, "R4 {}\n{tab}", r.label);
+        assert!(r.touchdown && !r.crashed, "{what}, R4 {}\n{tab}", r.label);
     }
+}
+
+/// The exact PC under model error (R8 with a wrong effort model): the model the PC sees is perturbed
+/// on both vehicles (slope and offset +-20 %, a 0.1 s lag, 10 % seeded noise; the vehicles apply
+/// their true effort), and the margin on the applied quantities stays >= -eps in the still-air landing
+/// at 0.1, 0.5 and 0.9 s, each run reaching the platform without a crash. What keeps it is the
+/// pessimistic power's slope term and the held-command gap (`tdpa-fmu/src/port.rs`,
+/// `power_pessimistic`; `tdpa-fmu/src/lib.rs`, step 7); without them the margin fell to -0.44 J
+/// (slope -20 %), -0.94 J (lag) and -0.047 J (offset -20 %) at the first modified commands.
+#[test]
+fn passivity_holds_under_effort_model_error() {
+    let errors: [(&str, &[&str]); 6] = [
+        ("slope +20 %", &["model_err_slope=0.2"]),
+        ("slope -20 %", &["model_err_slope=-0.2"]),
+        ("offset +20 %", &["model_err_offset=0.2"]),
+        ("offset -20 %", &["model_err_offset=-0.2"]),
+        ("lag 0.1 s", &["model_err_lag=0.1"]),
+        ("noise 10 %", &["model_err_noise=0.1", "model_err_seed=1"]),
+    ];
+    let runs = run_all(
+        errors
+            .iter()
+            .flat_map(|&(name, sets)| [0.1, 0.5, 0.9].map(move |d| (name, sets, d)))
+            .map(|(name, err, d)| {
+                let mut sets = delay_sets(d, true);
+                sets.push("aircraft.turbulence=0".into());
+                for side in ["a", "g"] {
+                    sets.extend(err.iter().map(|e| format!("tdpa_{side}.{e}")));
+                }
+                (format!("T = {d} s, {name}"), &["fig9.ssv"][..], sets)
+            })
+            .collect(),
+    );
+    assert_passive_on_the_platform(&runs, "R8 under model error");
 }
 
 /// R10: 0.5 s delay with 0.1 s uniform jitter and 10 % / 30 % loss: in light turbulence it still
@@ -584,9 +624,9 @@ fn fig11_grows_before_switch_on() {
 
 /// R7 as the paper shows Fig. 11 (default 2-D port), its second half: after the switch-on each 15 s
 /// window's peak |y_rel| is at most 0.7 times the previous window's until it is below 0.3 m, and over
-/// [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Measured: 8.73 m in [30, 45) s, then 0.12,
-/// 0.07 and 0.05 m; |x_rel| 0.24 m over [75, 90) s (the PC's flow-scaling path; with the admittance
-/// path, `pc_path = 0`, a 0.85 m lateral cycle remains).
+/// [75, 90) s both |x_rel| and |y_rel| stay below 0.3 m. Measured: 8.72 m in [30, 45) s, then 0.12,
+/// 0.10 and 0.11 m; |x_rel| 0.23 m over [75, 90) s (the PC's flow-scaling path; with the admittance
+/// path, `pc_path = 0`, a 0.84 m lateral cycle remains).
 #[test]
 fn fig11_converges_after_switch_on() {
     let (runs, rep) = fig11_printed();
@@ -704,12 +744,12 @@ fn wilson_interval_matches_a_hand_value() {
 /// 1001-1207, which no other test uses; delays 0.1-0.9 s in turn, light turbulence, TDPA on): the
 /// Wilson 95 % lower bound of the success rate is at least 0.90. Independent seeds, because the Wilson
 /// interval assumes independent runs (with one seed per cycle of nine delays, one gust fails a seed at
-/// several delays). Not met: 179 of 207 succeed (0.865, interval 0.811-0.905): 24 touch down outside
+/// several delays). Not met: 178 of 207 succeed (0.860, interval 0.806-0.901): 25 touch down outside
 /// the limits (22 on the sink) and 4 need a second retry. The seed sets from 2001, 3001 and 4001 give
-/// 189, 178 and 181; the 828 runs together 0.878 (0.854-0.899; 0.868 with the PC's admittance path),
+/// 190, 178 and 181; the 828 runs together 0.878 (0.854-0.899; 0.870 with the PC's admittance path),
 /// while a lower bound of 0.90 from 207 runs needs a rate of about 0.94 (docs/touchdown_study.md).
 #[test]
-#[ignore = "not met: 179 of 207 succeed, Wilson 95 % lower bound 0.811 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (13.2 s) (docs/touchdown_study.md, README)"]
+#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (13.2 s) (docs/touchdown_study.md, README)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_study(1001..=1207);
     let n = runs.iter().filter(|r| success(r)).count();

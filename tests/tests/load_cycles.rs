@@ -116,5 +116,5 @@ fn a_full_landing_under_valgrind_has_no_memory_error() {
         out.status,
         err.lines().rev().take(20).collect::<Vec<_>>().join("\n")
     );
-    assert!(stdout.contains("'ugv.landed' at t = 43.41 s"), "{stdout}");
+    assert!(stdout.contains("'ugv.landed' at t = 43.42 s"), "{stdout}");
 }
