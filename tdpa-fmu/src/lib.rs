@@ -268,6 +268,8 @@ pub struct Outputs {
     pub f_lat_sent: f64,
     pub fx_sent: f64,
     pub fy_sent: f64,
+    /// Effort error e the PC allowed for at this step, N.
+    pub e_err: f64,
     pub x_rel_hat: f64,
     pub y_rel_hat: f64,
     pub age: f64,
@@ -659,7 +661,8 @@ impl Model for Tdpa {
             let p = power_of(kind, &e, self.s.v_sent, self.s.chi_sent, v_land);
             self.s.acc.e_out_applied += dt_prev * p.max(0.0);
             self.set_sent_effort(Some(&e));
-            applied_prev = Some((fl, fn_));
+            // For the held-effort gap: the same effort on the trim reference of this step's model.
+            applied_prev = Some((self.u.f_applied - self.trim(), fn_));
             // The model's error on that command, measured: it bounds the next command's error when the
             // error varies slowly (offset, slope, lag), and fades so that a past transient is forgotten.
             let err = match kind {
@@ -726,9 +729,11 @@ impl Model for Tdpa {
             .model_err
             .perturb(&self.p.model_err, self.effort_model(), dt);
         // The model's effort at the held command should continue the effort the vehicle applied with
-        // that command over the last step (up to one step of the vehicle's own drift). Their difference
-        // shows an error of the model at the held command (an offset, a lag, noise) at this step, one
-        // step before the comparison of applied and predicted effort (`f_err`) can.
+        // that command over the last step, up to what changes the effort at a fixed speed command (the
+        // vehicle's own drift and, on the aircraft, the thrust change the new height command causes).
+        // Their difference shows an error of the model at the held command (an offset, a lag, noise) at
+        // this step, one step before the comparison of applied and predicted effort (`f_err`) can.
+        // Both efforts are on this step's trim reference (deviation mode).
         let f_gap = applied_prev.map_or(0.0, |(fl, fn_)| held_effort_gap(kind, &model, fl, fn_));
         if !self.s.acc.e0_set && held.valid {
             self.s.acc.e0_set = true;
@@ -741,6 +746,13 @@ impl Model for Tdpa {
             }
         }
         let settings = self.settings();
+        let e_err = if self.p.pc_safety > 0.0 {
+            let e = self.s.f_err.max(f_gap);
+            if e.is_finite() { e } else { self.s.f_err }
+        } else {
+            0.0
+        };
+        self.y.e_err = e_err;
         let out = pc_step(
             &mut self.s.acc,
             &PcInput {
@@ -752,12 +764,7 @@ impl Model for Tdpa {
                 dt,
                 enabled: self.u.tdpa_on,
                 settings: &settings,
-                f_err: if self.p.pc_safety > 0.0 {
-                    let e = self.s.f_err.max(f_gap);
-                    if e.is_finite() { e } else { self.s.f_err }
-                } else {
-                    0.0
-                },
+                f_err: e_err,
             },
         );
 

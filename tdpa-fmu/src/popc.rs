@@ -31,8 +31,9 @@
 //! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied)(k - 1): a scan from û brackets the crossing, a safeguarded
 //! regula falsi refines it keeping P(lo) <= target, so the inequality holds as evaluated in floating
 //! point. No cap is applied to the correction; the only steps where the target can be missed are those
-//! where even the path's end has a (rounding-level) positive power: the flow-scaling path (exactly zero
-//! power at its end) is then used, and a step that still misses is counted in `n_incomplete`.
+//! where even the path's end has a positive pessimistic power (on the admittance path: rounding, or the
+//! slope and effort-error terms at its end, which has a nonzero flow): the flow-scaling path (exactly
+//! zero power at its end) is then used, and a step that still misses is counted in `n_incomplete`.
 //!
 //! The dissipated energy is accounted as E_PC(k) = E_out(k) - E_out,sent(k) with E_out,sent summed over
 //! the power of the command actually sent: with an effort that depends on the command, this is what keeps
@@ -173,7 +174,8 @@ pub struct PcSettings {
     pub dv_path_max: f64,
     /// Relative effort uncertainty sigma the PC allows for when it sizes a modified command: the
     /// energy it lets out is computed with the pessimistic power P + sigma (|P| + |f(u) - f(u_held)|
-    /// |v|) of [`power_pessimistic`] (a gain and a slope error of the effort model within 1 +- sigma).
+    /// |v|) of [`power_pessimistic`] (a gain and a slope error of the effort model within 1 +- sigma, the
+    /// true effort's factors on the model's).
     pub safety: f64,
     /// The path of a modified command.
     pub path: PcPath,
@@ -1058,8 +1060,9 @@ mod solver_tests {
     fn closed_form_equals_the_bracketed_solver_on_the_unclamped_line() {
         // Random scalar-port cases with effort bounds, the safety term and a measured effort error, on
         // both paths: where the closed form applies it meets the target as evaluated and agrees with
-        // the bracketed solver to rounding. It applies in a good share of these cases (37 %; the random
-        // bounds put a clamp on many paths, and the 2-D-like sign cases fall back).
+        // the bracketed solver to rounding. It applies in a good share of these cases (31 %; the random
+        // bounds put a clamp on many paths, and the sign cases of the effort-error and slope terms fall
+        // back).
         let mut r = Rng::new(11);
         let u = |r: &mut Rng, a: f64, b: f64| a + (b - a) * r.uniform();
         let (mut n, mut closed, mut worst) = (0, 0, 0.0f64);

@@ -187,9 +187,12 @@ pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64)
 /// A gain error alone is the term sigma |P| (it keeps the sign of P); a slope error alone vanishes at
 /// the held command and grows with the command's change, which is where a modified command that
 /// leaves the held one by a large step is exposed (on the 2-D port the lateral effort changes by
-/// hundreds of newtons for a few centiradians of course). Zero flow gives zero, so the flow-scaling
-/// path's end meets every target >= 0. sigma = 0 is [`power_out`]. An error of the effort at the held
-/// command itself (an offset, a lag) is not covered here: the PC adds it as e |y| ([`crate::popc`]).
+/// hundreds of newtons for a few centiradians of course). A model whose slopes are 20 % low has
+/// s_2 = 1.25, outside 1 +- 0.2: the bound then holds only by its slack. Where the held effort lies
+/// beyond a bound of the clamped line, a slope error is not of this form either. Zero flow gives zero,
+/// so the flow-scaling path's end meets every target >= 0. sigma = 0 is [`power_out`]. An error of the
+/// effort at the held command itself (an offset, a lag) is not covered here: the PC adds it as e |y|
+/// ([`crate::popc`]).
 pub fn power_pessimistic(
     kind: PortKind,
     m: &EffortModel,
@@ -209,10 +212,12 @@ pub fn power_pessimistic(
 }
 
 /// Gap between the model's effort at the held command and the effort the vehicle applied with that
-/// command over the last step (longitudinal `f_applied`, lateral `f_lat_applied`), N. With an exact
-/// model it is the vehicle's own drift over one step; an error of the model at the held command (an
-/// offset, a lag, noise) adds to it at once, a step before the comparison of the applied effort with
-/// the prediction can show it. The scalar port compares the longitudinal effort only.
+/// command over the last step (longitudinal `f_applied`, lateral `f_lat_applied`, on the model's trim
+/// reference), N. With an exact model it is what changes the effort at a fixed speed command from one
+/// step to the next (the vehicle's own drift and, on the aircraft, the thrust change a new height
+/// command causes: the safe side); an error of the model at the held command (an offset, a lag, noise)
+/// adds to it at once, a step before the comparison of the applied effort with the prediction can show
+/// it. The scalar port compares the longitudinal effort only.
 pub fn held_effort_gap(kind: PortKind, m: &EffortModel, f_applied: f64, f_lat_applied: f64) -> f64 {
     let dl = m.long(m.v_held) - f_applied;
     match kind {

@@ -623,4 +623,12 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         |m| m.y.fy_sent,
     )
     .unit("N");
+    t.output(
+        "e_err",
+        "Effort error e the PC allowed for at this step (pessimistic power + e |v|): the larger of the \
+        error measured on the recent commands and the gap between the model's effort at the held \
+        command and the effort applied with it (0 when pc_safety = 0)",
+        |m| m.y.e_err,
+    )
+    .unit("N");
 }

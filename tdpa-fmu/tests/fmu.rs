@@ -66,6 +66,16 @@ fn packet(i: &mut Instance<Tdpa>, v: [f64; 10]) {
     assert_eq!(i.set_bool("valid_r", true), Status::Ok);
 }
 
+/// A ground vehicle at 20 m/s with a 400 N drive force (300 N/(m/s)) and a 30 N lateral effort (900
+/// N/rad), and a packet of the aircraft 50 m behind and 2 m to the side, closing at 21 m/s.
+fn ground_ahead(i: &mut Instance<Tdpa>) {
+    own(
+        i,
+        [0.0, 0.0, 20.0, 0.0, 20.0, 0.0, 400.0, 300.0, 30.0, 900.0],
+    );
+    packet(i, [0.6, -50.0, 2.0, 21.0, 0.0, 12.0, 12.0, 0.0, 0.0, 0.0]);
+}
+
 fn close(a: f64, b: f64, tol: f64, what: &str) {
     assert!((a - b).abs() <= tol, "{what}: {a} vs {b} (tol {tol})");
 }
@@ -768,15 +778,8 @@ fn state_save_and_restore_is_bitwise() {
 /// applied effort of a step is reduced by the trim that step's command was sized with.
 #[test]
 fn in_deviation_mode_the_applied_effort_is_reduced_by_the_trim_of_its_own_step() {
-    let mut i = instance_with(1, 1, &[("effort_mode", 1)], &[]);
-    own(
-        &mut i,
-        [0.0, 0.0, 20.0, 0.0, 20.0, 0.0, 400.0, 300.0, 30.0, 900.0],
-    );
-    packet(
-        &mut i,
-        [0.6, -50.0, 2.0, 21.0, 0.0, 12.0, 12.0, 0.0, 0.0, 0.0],
-    );
+    let mut i = instance_with(1, 1, &[("effort_mode", 1)], &[("pc_safety", 0.2)]);
+    ground_ahead(&mut i);
     assert_eq!(i.set("f_trim", 250.0), Status::Ok);
     assert_eq!(i.do_step(1.0, DT), Status::Ok);
     // The vehicle applies 330 N over that step; by the next step its trim estimate has moved.
@@ -788,6 +791,63 @@ fn in_deviation_mode_the_applied_effort_is_reduced_by_the_trim_of_its_own_step()
         80.0,
         1e-12,
         "applied minus the command step's trim",
+    );
+}
+
+/// The effort error the PC allows for (`e_err`) includes the held-effort gap: the model's effort at
+/// the held command against the effort the vehicle applied with that command. A lagged model shows
+/// there at the step the held effort moves, while the applied effort still matches the prediction it
+/// was sized with (measured error 0).
+#[test]
+fn a_lagged_effort_model_shows_in_the_held_effort_gap_at_once() {
+    let tau = 0.1;
+    let mut i = instance(1, 1, &[("model_err_lag", tau), ("pc_safety", 0.2)]);
+    ground_ahead(&mut i);
+    assert_eq!(i.do_step(1.0, DT), Status::Ok);
+    assert_eq!(i.get("e_err"), 0.0, "nothing applied yet");
+    // The vehicle applies exactly the predicted effort of that command, which it now holds.
+    let (f1, fl1) = (i.get("f_pred"), i.get("f_lat_pred"));
+    assert!((f1 - 400.0).abs() > 10.0, "the command moved: {f1}");
+    for (n, v) in [
+        ("f_applied", f1),
+        ("f_lat_applied", fl1),
+        ("f", f1),
+        ("f_lat", fl1),
+    ] {
+        assert_eq!(i.set(n, v), Status::Ok);
+    }
+    assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+    // The PC sees f_l = 400 + DT / (tau + DT) (f1 - 400) at the held command.
+    let gap = (tau / (tau + DT) * (f1 - 400.0)).abs();
+    close(i.get("e_err"), gap, 1e-9, "e_err = the lag gap");
+}
+
+/// In deviation mode (`effort_mode = 1`) the held-effort gap compares both efforts on the trim of the
+/// present step: a trim that moves between steps is no model error.
+#[test]
+fn in_deviation_mode_a_moving_trim_is_no_held_effort_gap() {
+    let mut i = instance_with(1, 1, &[("effort_mode", 1)], &[("pc_safety", 0.2)]);
+    ground_ahead(&mut i);
+    assert_eq!(i.set("f_trim", 250.0), Status::Ok);
+    assert_eq!(i.do_step(1.0, DT), Status::Ok);
+    // An exact vehicle: it applies the predicted effort (plus the trim of that step) and now holds
+    // that command at that effort; its trim estimate has moved by 30 N.
+    let (f1, fl1) = (i.get("f_pred") + 250.0, i.get("f_lat_pred"));
+    for (n, v) in [
+        ("f_applied", f1),
+        ("f_lat_applied", fl1),
+        ("f", f1),
+        ("f_lat", fl1),
+        ("f_trim", 280.0),
+    ] {
+        assert_eq!(i.set(n, v), Status::Ok);
+    }
+    assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+    close(
+        i.get("e_err"),
+        0.0,
+        1e-9,
+        "no error, whatever the trim does",
     );
 }
 

@@ -446,10 +446,11 @@ fn assert_passive_on_the_platform(runs: &[Run], what: &str) {
 /// The exact PC under model error (R8 with a wrong effort model): the model the PC sees is perturbed
 /// on both vehicles (slope and offset +-20 %, a 0.1 s lag, 10 % seeded noise; the vehicles apply
 /// their true effort), and the margin on the applied quantities stays >= -eps in the still-air landing
-/// at 0.1, 0.5 and 0.9 s, each run reaching the platform without a crash. What keeps it is the
-/// pessimistic power's slope term and the held-command gap (`tdpa-fmu/src/port.rs`,
-/// `power_pessimistic`; `tdpa-fmu/src/lib.rs`, step 7); without them the margin fell to -0.44 J
-/// (slope -20 %), -0.94 J (lag) and -0.047 J (offset -20 %) at the first modified commands.
+/// at 0.1, 0.5 and 0.9 s, each run reaching the platform without a crash, with the PC acting. What
+/// keeps it is the pessimistic power's slope term and the held-effort gap (`tdpa-fmu/src/port.rs`,
+/// `power_pessimistic`, `held_effort_gap`); without them the margin fell to -0.44 J (slope -20 %),
+/// -0.94 J (lag) and -0.047 J (offset -20 %) at the first modified commands. (Slope -20 % is a true
+/// slope 1.25 times the model's, outside `pc_safety`'s 1 +- 0.2: it is met by the bound's slack.)
 #[test]
 fn passivity_holds_under_effort_model_error() {
     let errors: [(&str, &[&str]); 6] = [
@@ -475,6 +476,9 @@ fn passivity_holds_under_effort_model_error() {
             .collect(),
     );
     assert_passive_on_the_platform(&runs, "R8 under model error");
+    for r in &runs {
+        assert!(r.duty_a + r.duty_g > 0.0, "the PC never acted: {}", r.label);
+    }
 }
 
 /// R10: 0.5 s delay with 0.1 s uniform jitter and 10 % / 30 % loss: in light turbulence it still
