@@ -889,3 +889,74 @@ fn carried_for_10_s(algorithm: Algorithm) {
     }
     assert!(n >= 990, "10 s after the touchdown: {n} rows");
 }
+
+/// R8 in a Jacobi master (libcosim, FMPy): the margin on the applied quantities stays >= -eps in the
+/// still-air landing at 0.1, 0.5 and 0.9 s. In Jacobi the vehicle applies the TDPA's command of step k
+/// in step k + 1, and the TDPA receives that applied effort in step k + 2, while `tdpa_x.margin` pairs
+/// it with the command of step k + 1 (the pairing of the SSD's stepping order). So the margin is
+/// recomputed here with the command actually in effect: credit (received E_in of the step before, plus
+/// E0) minus the sum of dt max(f_applied . (u_k - v_land e_x), 0). (Paired with the command of step
+/// k + 1 instead, the same recomputation reproduces `tdpa_x.margin` of a Jacobi run to 3e-12 J.)
+#[test]
+#[ignore = "not met: in Jacobi the true ground-side margin falls to -1161 J at 0.1 s (7.4 s) and -911 J at 0.9 s (8.5 s), the aircraft's to -0.20 / -0.13 / -0.74 J: the TDPA pairs the applied effort with the command the SSD's order puts in effect; a fix needs the vehicles to echo the command they applied (README, The PC under model error)"]
+fn passivity_holds_in_a_jacobi_master() {
+    let sys = system();
+    let mut worst = Vec::new();
+    for d in [0.1, 0.5, 0.9] {
+        let mut sets = delay_sets(d, true);
+        sets.push("aircraft.turbulence=0".into());
+        let names: Vec<String> = ["a", "g"]
+            .iter()
+            .flat_map(|s| {
+                [
+                    "fx_sent", "fy_sent", "V_k_des", "chi_des", "E_in", "E0", "v_land",
+                ]
+                .map(move |v| format!("tdpa_{s}.{v}"))
+            })
+            .collect();
+        let mut sim = Simulation::new(
+            sys,
+            Options {
+                stop_time: Some(150.0),
+                algorithm: Algorithm::Jacobi,
+                ssv_files: vec![ssv("fig9.ssv")],
+                sets,
+                stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
+                record: names,
+                decimation: 1,
+                ..Options::default()
+            },
+        )
+        .expect("simulation");
+        sim.run().expect("run");
+        let s = sim.take_series();
+        for side in ["a", "g"] {
+            let c = |v: &str| col(&s, &format!("tdpa_{side}.{v}"));
+            let (fx, fy, v, chi, e_in, e0, v_land) = (
+                c("fx_sent"),
+                c("fy_sent"),
+                c("V_k_des"),
+                c("chi_des"),
+                c("E_in"),
+                c("E0"),
+                c("v_land"),
+            );
+            let (mut out, mut min) = (0.0, f64::INFINITY);
+            for k in 2..s.len() {
+                let dt = s.times[k] - s.times[k - 1];
+                let p = fx[k] * (v[k - 2] * chi[k - 2].cos() - v_land[k])
+                    + fy[k] * v[k - 2] * chi[k - 2].sin();
+                out += dt * p.max(0.0);
+                min = f64::min(min, e_in[k - 1] + e0[k] - out);
+            }
+            worst.push((d, side, min));
+        }
+    }
+    eprintln!("{worst:?}");
+    for &(d, side, m) in &worst {
+        assert!(
+            m >= -MARGIN_TOL,
+            "R8 in Jacobi at {d} s, tdpa_{side}: {m} J\n{worst:?}"
+        );
+    }
+}
