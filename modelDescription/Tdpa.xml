@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{9aa36ee3-6361-8019-ad14-519b7416781b}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{e02b2163-eee7-8022-a876-bb3ff2b80ca3}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -506,6 +506,12 @@
     </ScalarVariable>
     <ScalarVariable name="e_err" valueReference="149" description="Effort error e the PC allowed for at this step (pessimistic power + e |v|): the larger of the error measured on the recent commands and the gap between the model&apos;s effort at the held command and the effort applied with it (0 when pc_safety = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_applied" valueReference="150" description="Speed command the applied effort belongs to, echoed by the vehicle (V_k_des_applied): pairs f_applied with its command in any master (in a Jacobi master the command of two steps ago); negative: not connected, the command sent at the previous step" causality="input" variability="continuous">
+      <Real unit="m/s" min="-1" max="1000" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="chi_applied" valueReference="151" description="Course command the applied effort belongs to, echoed by the vehicle (chi_des_applied)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -257,6 +257,8 @@ pub struct Aircraft {
     servo_de: f64,
     t_cmd_held: f64,
     f_lat_held: f64,
+    /// The speed and course commands (V_k_des, chi_des) the last tick's law was evaluated with, m/s, rad.
+    cmd_held: (f64, f64),
     va_h_held: (f64, f64),
     ap_phase: f64,
     ap_period: f64,
@@ -268,6 +270,8 @@ pub struct Aircraft {
     initialized: bool,
     t_cmd_applied: f64,
     f_lat_cmd_applied: f64,
+    /// The speed and course commands `T_cmd_applied` and `F_lat_cmd_applied` belong to, m/s, rad.
+    cmd_applied: (f64, f64),
     /// Trim at initialization (for outputs and tests).
     trim_thrust: f64,
     trim_residual: f64,
@@ -528,6 +532,7 @@ impl Aircraft {
         law.act.delta_t = 0.0;
         self.t_cmd_applied = 0.0;
         self.f_lat_cmd_applied = 0.0;
+        self.cmd_applied = (0.0, 0.0);
         self.ge = ground_effect::GroundEffect::FREE_AIR;
         self.line_cache.set(None);
         self.law_stale = false;
@@ -755,6 +760,8 @@ impl Model for Aircraft {
         self.refresh_law(dt);
         self.t_cmd_applied = self.law.tecs.t_cmd;
         self.f_lat_cmd_applied = self.law.lat.f_lat_cmd;
+        self.cmd_held = (self.u.v_k_des, self.u.chi_des);
+        self.cmd_applied = self.cmd_held;
         self.inputs_written = true;
         // The first internal step is a tick.
         self.ap_period = dt;
@@ -814,6 +821,7 @@ impl Model for Aircraft {
             self.act_held.surfaces.de = servo::held(start, self.servo_de, tau > 0.0 || rate > 0.0);
             self.t_cmd_held = law.tecs.t_cmd;
             self.f_lat_held = law.lat.f_lat_cmd;
+            self.cmd_held = (self.u.v_k_des, self.u.chi_des);
             self.va_h_held = (law.meas.v_a, law.meas.h);
             self.ap_phase = 0.0;
             self.ap_period = period;
@@ -821,6 +829,7 @@ impl Model for Aircraft {
         if self.inputs_written {
             self.t_cmd_applied = self.t_cmd_held;
             self.f_lat_cmd_applied = self.f_lat_held;
+            self.cmd_applied = self.cmd_held;
             self.inputs_written = false;
         }
         // New turbulence sample for this step (zero-order hold over the RK4 stages); its scales use

@@ -716,4 +716,18 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         |m| m.act_held.surfaces.de,
     )
     .unit("rad");
+    t.output(
+        "V_k_des_applied",
+        "Speed command that T_cmd_applied and F_lat_cmd_applied belong to (the V_k_des of the \
+        autopilot tick whose commands the last communication step used): a TDPA pairs the applied \
+        effort with it in any master",
+        |m| m.cmd_applied.0,
+    )
+    .unit("m/s");
+    t.output(
+        "chi_des_applied",
+        "Course command that T_cmd_applied and F_lat_cmd_applied belong to",
+        |m| m.cmd_applied.1,
+    )
+    .unit("rad");
 }

@@ -124,6 +124,9 @@ fn predicted_thrust_command_equals_the_applied_one() {
             .max((applied - predicted).abs())
             .max((t_cmd_new - applied).abs());
         worst_lat = worst_lat.max((inst.get("F_lat_cmd_applied") - predicted_lat).abs());
+        // The echo of the command those efforts belong to (a TDPA pairs them with it).
+        assert_eq!(inst.get("V_k_des_applied"), v_new);
+        assert_eq!(inst.get("chi_des_applied"), chi_new);
     }
     println!(
         "prediction vs applied over 2000 steps ({n_affine} in the affine range): thrust worst {worst:.2e} N, lateral force worst {worst_lat:.2e} N"

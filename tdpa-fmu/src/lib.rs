@@ -131,6 +131,10 @@ pub struct Inputs {
     pub f_trim: f64,
     pub f_applied: f64,
     pub f_lat_applied: f64,
+    /// The speed and course commands the applied effort belongs to (the vehicle's echo); a negative
+    /// speed: not connected, the command this FMU sent at the previous step is taken.
+    pub v_applied: f64,
+    pub chi_applied: f64,
     pub x_r: f64,
     pub y_r: f64,
     pub vx_r: f64,
@@ -189,6 +193,8 @@ impl Inputs {
             f_trim: 0.0,
             f_applied: 0.0,
             f_lat_applied: 0.0,
+            v_applied: -1.0,
+            chi_applied: 0.0,
             x_r: 0.0,
             y_r: 0.0,
             vx_r: 0.0,
@@ -221,6 +227,16 @@ pub struct Held {
     pub epoch: Option<i64>,
 }
 
+/// A command this FMU sent, with the effort its model predicted for it and the trim of its step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct SentCmd {
+    pub v: f64,
+    pub chi: f64,
+    pub f_pred: f64,
+    pub f_lat_pred: f64,
+    pub trim: f64,
+}
+
 /// Internal state.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct State {
@@ -242,6 +258,13 @@ pub struct State {
     /// trim effort subtracted from the model at that step, N). The applied effort is reduced by the trim
     /// of the command's own step, so that prediction and measurement share one reference.
     pub pending_applied: Option<(f64, f64, f64)>,
+    /// The command sent two steps ago with its prediction and trim: in a Jacobi master the applied
+    /// effort that arrives belongs to it (the vehicle's echo says so).
+    #[serde(default)]
+    pub sent_prev: Option<SentCmd>,
+    /// The command the vehicle holds, from its echo (None: the command sent at the previous step).
+    #[serde(default)]
+    pub held_cmd: Option<(f64, f64)>,
     /// Measured effort-model error: the largest |applied - predicted| effort of the recent commands,
     /// fading with [`F_ERR_MEMORY`], N.
     pub f_err: f64,
@@ -485,10 +508,10 @@ impl Tdpa {
             f_min,
             f_max,
             df_dv: self.u.df_dv,
-            v_held: self.s.v_sent,
+            v_held: self.s.held_cmd.map_or(self.s.v_sent, |c| c.0),
             f_lat: self.u.f_lat,
             df_lat_dchi: self.u.df_lat_dchi,
-            chi_held: self.s.chi_sent,
+            chi_held: self.s.held_cmd.map_or(self.s.chi_sent, |c| c.1),
             chi_act: self.u.chi,
         }
     }
@@ -635,6 +658,7 @@ impl Model for Tdpa {
         if self.s.epoch.update(self.u.tdpa_on, pkt_epoch) {
             self.s.acc = Accounts::default();
             self.s.pending_applied = None;
+            self.s.sent_prev = None;
         }
         if let Some(e) = pkt_epoch
             && self.s.epoch.accepts(e)
@@ -647,9 +671,42 @@ impl Model for Tdpa {
         //    with the paper's f = T_cmd): the partner's credit then rests on applied quantities only,
         //    whatever the error of the effort model this PC sizes its command with. Before the first
         //    applied effort of an epoch the packet carries none (no input energy: the safe side).
+        //    The applied effort belongs to the command the vehicle echoes (`v_applied`, `chi_applied`):
+        //    in the SSD's stepping order the one sent at the previous step, in a Jacobi master the one
+        //    before it. Without an echo, the previous step's command.
         self.set_sent_effort(None);
         let mut applied_prev = None;
-        if let Some((dt_prev, chi_act_prev, trim_prev)) = self.s.pending_applied.take() {
+        let echo = (self.u.v_applied >= 0.0
+            && self.u.v_applied.is_finite()
+            && self.u.chi_applied.is_finite())
+        .then_some((self.u.v_applied, self.u.chi_applied));
+        let last_sent = self.s.pending_applied.map(|(_, _, trim)| SentCmd {
+            v: self.s.v_sent,
+            chi: self.s.chi_sent,
+            f_pred: self.y.f_pred,
+            f_lat_pred: self.y.f_lat_pred,
+            trim,
+        });
+        self.s.held_cmd = echo;
+        if let (Some((dt_prev, chi_act_prev, _)), Some(latest)) =
+            (self.s.pending_applied.take(), last_sent)
+        {
+            // The command it belongs to, and whether this FMU predicted its effort (an echo of a
+            // command it did not send, e.g. the vehicle's initial one, has no prediction to measure).
+            let (cmd, predicted) = match (echo, self.s.sent_prev) {
+                (Some(e), _) if e == (latest.v, latest.chi) => (latest, true),
+                (Some(e), Some(p)) if e == (p.v, p.chi) => (p, true),
+                (Some((v, c)), _) => (
+                    SentCmd {
+                        v,
+                        chi: c,
+                        ..latest
+                    },
+                    false,
+                ),
+                (None, _) => (latest, true),
+            };
+            let trim_prev = cmd.trim;
             let fl = self.u.f_applied - trim_prev;
             let fn_ = self.u.f_lat_applied;
             let (s, c) = chi_act_prev.sin_cos();
@@ -658,7 +715,7 @@ impl Model for Tdpa {
                 f_lat: fn_,
                 vec: [fl * c - fn_ * s, fl * s + fn_ * c],
             };
-            let p = power_of(kind, &e, self.s.v_sent, self.s.chi_sent, v_land);
+            let p = power_of(kind, &e, cmd.v, cmd.chi, v_land);
             self.s.acc.e_out_applied += dt_prev * p.max(0.0);
             self.set_sent_effort(Some(&e));
             // For the held-effort gap: the same effort on the trim reference of this step's model.
@@ -666,11 +723,13 @@ impl Model for Tdpa {
             // The model's error on that command, measured: it bounds the next command's error when the
             // error varies slowly (offset, slope, lag), and fades so that a past transient is forgotten.
             let err = match kind {
-                PortKind::Scalar => (fl - self.y.f_pred).abs(),
-                PortKind::Vector => (fl - self.y.f_pred).hypot(fn_ - self.y.f_lat_pred),
+                PortKind::Scalar => (fl - cmd.f_pred).abs(),
+                PortKind::Vector => (fl - cmd.f_pred).hypot(fn_ - cmd.f_lat_pred),
             };
             let fade = (-dt_prev / F_ERR_MEMORY).exp();
-            self.s.f_err = if err.is_finite() {
+            self.s.f_err = if !predicted {
+                fade * self.s.f_err
+            } else if err.is_finite() {
                 err.max(fade * self.s.f_err)
             } else {
                 self.s.f_err
@@ -741,7 +800,7 @@ impl Model for Tdpa {
                 let sgn = self.side_sign();
                 let rel = [sgn * self.y.x_rel_hat, sgn * self.y.y_rel_hat];
                 // The effort that acts through this port: the scalar port stores no lateral energy.
-                let f = model.port_vector(kind, self.s.v_sent, self.s.chi_sent);
+                let f = model.port_vector(kind, model.v_held, model.chi_held);
                 self.s.acc.e0 = self.p.e0_scale * popc::initial_budget(rel, f);
             }
         }
@@ -790,6 +849,7 @@ impl Model for Tdpa {
         self.s.v_sent = out.v;
         self.s.chi_sent = out.chi;
         self.s.pending_applied = Some((dt, self.u.chi, self.trim()));
+        self.s.sent_prev = last_sent;
         // The margin reported now pairs E_in of the previous step with the applied energy up to it;
         // the E_in used for this step's command pairs with its applied effort at the next step.
         self.set_account_outputs();

@@ -631,4 +631,19 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         |m| m.y.e_err,
     )
     .unit("N");
+    t.input(
+        "v_applied",
+        "Speed command the applied effort belongs to, echoed by the vehicle (V_k_des_applied): pairs \
+        f_applied with its command in any master (in a Jacobi master the command of two steps ago); \
+        negative: not connected, the command sent at the previous step",
+        fmi2_export::field!(u.v_applied),
+    )
+    .unit("m/s")
+    .range(-1.0, 1000.0);
+    t.input(
+        "chi_applied",
+        "Course command the applied effort belongs to, echoed by the vehicle (chi_des_applied)",
+        fmi2_export::field!(u.chi_applied),
+    )
+    .unit("rad");
 }

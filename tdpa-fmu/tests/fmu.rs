@@ -851,6 +851,80 @@ fn in_deviation_mode_a_moving_trim_is_no_held_effort_gap() {
     );
 }
 
+/// The applied effort is paired with the command the vehicle echoes (`v_applied`, `chi_applied`):
+/// in a Jacobi master that is not the command this FMU sent at the previous step. The margin then
+/// counts the power of the effort with the echoed command.
+#[test]
+fn the_margin_pairs_the_applied_effort_with_the_echoed_command() {
+    let mut i = instance(1, 1, &[]);
+    ground_ahead(&mut i);
+    assert_eq!(i.do_step(1.0, DT), Status::Ok);
+    let u1 = (i.get("V_k_des"), i.get("chi_des"));
+    // The vehicle applied 500 N along its course (0 rad) and 40 N across it, with a command of its own.
+    let echo = (21.5, 0.05);
+    for (n, v) in [
+        ("f_applied", 500.0),
+        ("f_lat_applied", 40.0),
+        ("v_applied", echo.0),
+        ("chi_applied", echo.1),
+    ] {
+        assert_eq!(i.set(n, v), Status::Ok);
+    }
+    assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+    let p = |(v, chi): (f64, f64)| 500.0 * (v * chi.cos() - 20.0) + 40.0 * v * chi.sin();
+    assert!((p(echo) - p(u1)).abs() > 100.0, "{} {}", p(echo), p(u1));
+    // No input energy, no initial storage on the ground side: the margin is minus the output energy.
+    close(
+        i.get("margin"),
+        -DT * p(echo).max(0.0),
+        1e-9,
+        "margin with the echoed command",
+    );
+}
+
+/// In a Jacobi master the effort that arrives belongs to the command of two steps ago: with the echo
+/// the model error is measured against the prediction made for that command (0 for an exact
+/// vehicle), not against the last one's.
+#[test]
+fn in_a_jacobi_master_the_error_is_measured_against_the_echoed_commands_prediction() {
+    let mut i = instance(1, 1, &[("pc_safety", 0.2)]);
+    ground_ahead(&mut i);
+    assert_eq!(i.do_step(1.0, DT), Status::Ok);
+    let (u1, f1, fl1) = (
+        (i.get("V_k_des"), i.get("chi_des")),
+        i.get("f_pred"),
+        i.get("f_lat_pred"),
+    );
+    // Step 2: the vehicle still reports the effort of the command it held before u1 (the initial one).
+    for (n, v) in [("v_applied", 20.0), ("chi_applied", 0.0)] {
+        assert_eq!(i.set(n, v), Status::Ok);
+    }
+    assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+    let f2 = i.get("f_pred");
+    // Step 3: it applied exactly the predicted effort of u1 and now holds u1 at that effort.
+    for (n, v) in [
+        ("v_applied", u1.0),
+        ("chi_applied", u1.1),
+        ("f_applied", f1),
+        ("f_lat_applied", fl1),
+        ("f", f1),
+        ("f_lat", fl1),
+    ] {
+        assert_eq!(i.set(n, v), Status::Ok);
+    }
+    assert_eq!(i.do_step(1.0 + 2.0 * DT, DT), Status::Ok);
+    assert!(
+        (f1 - f2).abs() > 1.0,
+        "the two predictions differ: {f1} {f2}"
+    );
+    close(
+        i.get("e_err"),
+        0.0,
+        1e-9,
+        "no error against u1's prediction",
+    );
+}
+
 /// The packet's effort (`f_sent`, `fx_sent`, `fy_sent`, `f_lat_sent`) is the effort the vehicle
 /// applied over the previous step, not the model's prediction: the partner's input energy (eq. 6)
 /// then rests on applied quantities even when the effort model is wrong. None before the first

@@ -151,7 +151,6 @@ def test_libcosim_applies_the_inline_parameter_bindings(libcosim):
     assert "ugv.x0" in changed and "tdpa_g.side" in changed, changed
 
 
-@pytest.mark.skip(reason="not met since the PC closes on the applied effort and allows for the measured model error: in Jacobi (efforts one step stale) our run and libcosim's differ by up to 7.3e-6 (tdpa_a.V_k_des, m/s; 3.6e-8 m in ugv.x) over 40 s, against a 1e-9 tolerance (README)")
 def test_jacobi_master_agrees_with_libcosim_to_rounding(libcosim, jacobi):
     _, lc = libcosim
     assert len(jacobi) == N
@@ -163,7 +162,7 @@ def test_jacobi_master_agrees_with_libcosim_to_rounding(libcosim, jacobi):
     assert gap[0] - gap[-1] > 100.0
 
 
-@pytest.mark.skip(reason="not met with the initial-storage default: after the aircraft's E0 runs out its PC switches on intermittently, more often in Jacobi, and Gauss-Seidel differs from libcosim's Jacobi by 0.95 m (ugv.x; 0.61 m in ugv.y, 0.36 m in aircraft.h, 0.09 m in aircraft.x) over 40 s, against V_max h = 0.2 m (README)")
+@pytest.mark.skip(reason="not met: Gauss-Seidel and libcosim's Jacobi differ by 0.064 m (ugv.x; 0.039 m in ugv.y, 0.055 m in aircraft.h, 0.063 m in aircraft.x) over 40 s, within V_max h = 0.2 m, but not by O(h): with half the step Gauss-Seidel and Jacobi differ by 0.91 m in ugv.x and 0.0068 m in aircraft.y (0.0019 m at h), as the PC switches on at other steps (README)")
 def test_gauss_seidel_differs_from_libcosim_by_the_one_step_lag(tmp, libcosim):
     _, lc = libcosim
     gs = run_master(tmp, "gs")
@@ -196,7 +195,6 @@ def zero_first_step_scenario(path):
     return path
 
 
-@pytest.mark.skip(reason="not met since the PC closes on the applied effort and allows for the measured model error: FMPy and our Jacobi run with its zero first step differ by 4.9e-3 m (ugv.y; 0.41 m/s in tdpa_g.V_k_des) over 10 s, against a 1e-9 tolerance (README)")
 def test_fmpy_agrees_with_jacobi_given_its_zero_first_step(tmp, jacobi):
     res = fmpy_landing.simulate(T_FMPY, H)
     n = len(res)

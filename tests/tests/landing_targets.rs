@@ -892,13 +892,14 @@ fn carried_for_10_s(algorithm: Algorithm) {
 
 /// R8 in a Jacobi master (libcosim, FMPy): the margin on the applied quantities stays >= -eps in the
 /// still-air landing at 0.1, 0.5 and 0.9 s. In Jacobi the vehicle applies the TDPA's command of step k
-/// in step k + 1, and the TDPA receives that applied effort in step k + 2, while `tdpa_x.margin` pairs
-/// it with the command of step k + 1 (the pairing of the SSD's stepping order). So the margin is
-/// recomputed here with the command actually in effect: credit (received E_in of the step before, plus
-/// E0) minus the sum of dt max(f_applied . (u_k - v_land e_x), 0). (Paired with the command of step
-/// k + 1 instead, the same recomputation reproduces `tdpa_x.margin` of a Jacobi run to 3e-12 J.)
+/// in step k + 1, and the TDPA receives that applied effort in step k + 2, so the margin is recomputed
+/// here from the recorded commands and efforts with the command actually in effect: credit (received
+/// E_in of the step before, plus E0) minus the sum of dt max(f_applied . (u_k - v_land e_x), 0). What
+/// makes it hold is the vehicles' echo of the command they applied (`V_k_des_applied`,
+/// `chi_des_applied` into the TDPA's `v_applied`, `chi_applied`): the TDPA pairs the effort with it.
+/// Without the echo (the TDPA pairing with the command of step k + 1, right in the SSD's stepping
+/// order only) the true margin fell to -1161 J on the ground at 0.1 s and -911 J at 0.9 s.
 #[test]
-#[ignore = "not met: in Jacobi the true ground-side margin falls to -1161 J at 0.1 s (7.4 s) and -911 J at 0.9 s (8.5 s), the aircraft's to -0.20 / -0.13 / -0.74 J: the TDPA pairs the applied effort with the command the SSD's order puts in effect; a fix needs the vehicles to echo the command they applied (README, The PC under model error)"]
 fn passivity_holds_in_a_jacobi_master() {
     let sys = system();
     let mut worst = Vec::new();

@@ -75,6 +75,9 @@ pub struct Outputs {
     pub f_lat_est: f64,
     pub df_lat_dchi: f64,
     pub f_lat_est_applied: f64,
+    /// The speed and course commands `f_est_applied` and `f_lat_est_applied` belong to, m/s, rad.
+    pub v_k_des_applied: f64,
+    pub chi_des_applied: f64,
     pub a_x: f64,
     pub a_y: f64,
     pub rel: Relative,
@@ -236,6 +239,8 @@ impl Ugv {
         self.update_outputs(t0);
         self.out.f_est_applied = self.out.f_est;
         self.out.f_lat_est_applied = self.out.f_lat_est;
+        self.out.v_k_des_applied = self.u.v_k_des;
+        self.out.chi_des_applied = self.u.chi_des;
         self.inputs_new = true;
     }
 
@@ -341,6 +346,8 @@ impl Model for Ugv {
         if self.inputs_new {
             self.out.f_est_applied = f_req;
             self.out.f_lat_est_applied = p.m_g * a_y_req;
+            self.out.v_k_des_applied = self.u.v_k_des;
+            self.out.chi_des_applied = self.u.chi_des;
             self.inputs_new = false;
         }
         let delta_cmd = course_control::steering_command(&p, v, a_y_req);

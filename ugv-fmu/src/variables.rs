@@ -516,4 +516,18 @@ pub(crate) fn declare(t: &mut VarTable<Ugv>) {
     )
     .unit("s")
     .range(1e-5, 0.1);
+    // Declared last, so that every earlier variable keeps its value reference.
+    t.output(
+        "V_k_des_applied",
+        "Speed command that f_est_applied and f_lat_est_applied belong to (the V_k_des of the first \
+        sub-step of the last doStep): a TDPA pairs the applied effort with it in any master",
+        |m| m.out.v_k_des_applied,
+    )
+    .unit("m/s");
+    t.output(
+        "chi_des_applied",
+        "Course command that f_est_applied and f_lat_est_applied belong to",
+        |m| m.out.chi_des_applied,
+    )
+    .unit("rad");
 }

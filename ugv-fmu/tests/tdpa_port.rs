@@ -59,11 +59,15 @@ fn speed_slope_matches_finite_differences_of_the_fmu() {
 #[test]
 fn f_est_after_writing_the_command_is_the_applied_request() {
     let mut inst = transient();
-    for v in [18.0, 21.5, 27.0] {
+    for (v, chi) in [(18.0, 0.0), (21.5, 0.05), (27.0, -0.1)] {
         inst.set("V_k_des", v);
+        inst.set("chi_des", chi);
         let f_read = inst.get("f_est");
         step(&mut inst);
         assert_eq!(inst.get("f_est_applied"), f_read);
+        // The echo of the command it belongs to (a TDPA pairs the effort with it).
+        assert_eq!(inst.get("V_k_des_applied"), v);
+        assert_eq!(inst.get("chi_des_applied"), chi);
     }
 }
 
