@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{13191100-9f18-823b-abd8-b082171fccbe}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{d776776c-c5d9-8b1d-a567-5dd15fa7836a}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -583,7 +583,7 @@
     <ScalarVariable name="delta_e_applied" valueReference="170" description="Elevator deflection the airframe sees, after the servo model (delta_e at the last tick when servo_tc = servo_rate = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="V_k_des_applied" valueReference="171" description="Speed command that T_cmd_applied and F_lat_cmd_applied belong to (the V_k_des of the autopilot tick whose commands the last communication step used): a TDPA pairs the applied effort with it in any master" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="V_k_des_applied" valueReference="171" description="Speed command that T_cmd_applied and F_lat_cmd_applied belong to (the V_k_des of the autopilot tick whose commands the last communication step used): a TDPA pairs the applied effort with it in any master; -1 while carried on the platform (no command in effect)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="chi_des_applied" valueReference="172" description="Course command that T_cmd_applied and F_lat_cmd_applied belong to" causality="output" variability="continuous" initial="calculated">

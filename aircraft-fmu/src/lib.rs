@@ -532,7 +532,8 @@ impl Aircraft {
         law.act.delta_t = 0.0;
         self.t_cmd_applied = 0.0;
         self.f_lat_cmd_applied = 0.0;
-        self.cmd_applied = (0.0, 0.0);
+        // Carried: no command is in effect; a negative speed reads as "no echo" at a TDPA.
+        self.cmd_applied = (-1.0, 0.0);
         self.ge = ground_effect::GroundEffect::FREE_AIR;
         self.line_cache.set(None);
         self.law_stale = false;

@@ -720,7 +720,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         "V_k_des_applied",
         "Speed command that T_cmd_applied and F_lat_cmd_applied belong to (the V_k_des of the \
         autopilot tick whose commands the last communication step used): a TDPA pairs the applied \
-        effort with it in any master",
+        effort with it in any master; -1 while carried on the platform (no command in effect)",
         |m| m.cmd_applied.0,
     )
     .unit("m/s");

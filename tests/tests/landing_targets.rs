@@ -898,7 +898,8 @@ fn carried_for_10_s(algorithm: Algorithm) {
 /// makes it hold is the vehicles' echo of the command they applied (`V_k_des_applied`,
 /// `chi_des_applied` into the TDPA's `v_applied`, `chi_applied`): the TDPA pairs the effort with it.
 /// Without the echo (the TDPA pairing with the command of step k + 1, right in the SSD's stepping
-/// order only) the true margin fell to -1161 J on the ground at 0.1 s and -911 J at 0.9 s.
+/// order only) the true margin fell to -1161 J on the ground at 0.1 s and -911 J at 0.9 s. The FMU's
+/// own `margin` must equal the recomputation.
 #[test]
 fn passivity_holds_in_a_jacobi_master() {
     let sys = system();
@@ -910,7 +911,7 @@ fn passivity_holds_in_a_jacobi_master() {
             .iter()
             .flat_map(|s| {
                 [
-                    "fx_sent", "fy_sent", "V_k_des", "chi_des", "E_in", "E0", "v_land",
+                    "fx_sent", "fy_sent", "V_k_des", "chi_des", "E_in", "E0", "v_land", "margin",
                 ]
                 .map(move |v| format!("tdpa_{s}.{v}"))
             })
@@ -942,14 +943,22 @@ fn passivity_holds_in_a_jacobi_master() {
                 c("E0"),
                 c("v_land"),
             );
-            let (mut out, mut min) = (0.0, f64::INFINITY);
+            let fmu_margin = c("margin");
+            let (mut out, mut min, mut off) = (0.0, f64::INFINITY, 0.0f64);
             for k in 2..s.len() {
                 let dt = s.times[k] - s.times[k - 1];
                 let p = fx[k] * (v[k - 2] * chi[k - 2].cos() - v_land[k])
                     + fy[k] * v[k - 2] * chi[k - 2].sin();
                 out += dt * p.max(0.0);
-                min = f64::min(min, e_in[k - 1] + e0[k] - out);
+                let m = e_in[k - 1] + e0[k] - out;
+                min = f64::min(min, m);
+                off = off.max((m - fmu_margin[k]).abs());
             }
+            // The FMU's own margin pairs them the same way (the echo): not only the recomputation.
+            assert!(
+                off < 1e-6,
+                "{d} s, tdpa_{side}: margin differs from the recomputation by {off} J"
+            );
             worst.push((d, side, min));
         }
     }
