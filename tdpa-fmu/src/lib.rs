@@ -254,14 +254,14 @@ pub struct State {
     pub h_dot_sent: f64,
     /// Along-track clip of the previous command (anti-windup of C_X).
     pub x_clip: i8,
-    /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle,
-    /// trim effort subtracted from the model at that step, N). The applied effort is reduced by the trim
-    /// of the command's own step, so that prediction and measurement share one reference.
-    pub pending_applied: Option<(f64, f64, f64)>,
-    /// The command sent two steps ago with its prediction and trim: in a Jacobi master the applied
-    /// effort that arrives belongs to it (the vehicle's echo says so).
-    #[serde(default)]
-    pub sent_prev: Option<SentCmd>,
+    /// The previous step sent a command whose applied effort arrives now: (dt, course of the vehicle at
+    /// its start, rad).
+    pub pending_applied: Option<(f64, f64)>,
+    /// The commands of this epoch sent at the previous step and at the one before, with their
+    /// predictions and trims: the applied effort that arrives belongs to the first in the SSD's stepping
+    /// order and to the second in a Jacobi master (the vehicle's echo says which). It is reduced by the
+    /// trim of the command's own step, so that prediction and measurement share one reference.
+    pub sent: [Option<SentCmd>; 2],
     /// The command the vehicle holds, from its echo (None: the command sent at the previous step).
     #[serde(default)]
     pub held_cmd: Option<(f64, f64)>,
@@ -658,7 +658,7 @@ impl Model for Tdpa {
         if self.s.epoch.update(self.u.tdpa_on, pkt_epoch) {
             self.s.acc = Accounts::default();
             self.s.pending_applied = None;
-            self.s.sent_prev = None;
+            self.s.sent = [None; 2];
         }
         if let Some(e) = pkt_epoch
             && self.s.epoch.accepts(e)
@@ -680,20 +680,13 @@ impl Model for Tdpa {
             && self.u.v_applied.is_finite()
             && self.u.chi_applied.is_finite())
         .then_some((self.u.v_applied, self.u.chi_applied));
-        let last_sent = self.s.pending_applied.map(|(_, _, trim)| SentCmd {
-            v: self.s.v_sent,
-            chi: self.s.chi_sent,
-            f_pred: self.y.f_pred,
-            f_lat_pred: self.y.f_lat_pred,
-            trim,
-        });
         self.s.held_cmd = echo;
-        if let (Some((dt_prev, chi_act_prev, _)), Some(latest)) =
-            (self.s.pending_applied.take(), last_sent)
+        if let (Some((dt_prev, chi_act_prev)), [Some(latest), prev]) =
+            (self.s.pending_applied.take(), self.s.sent)
         {
             // The command it belongs to, and whether this FMU predicted its effort (an echo of a
             // command it did not send, e.g. the vehicle's initial one, has no prediction to measure).
-            let (cmd, predicted) = match (echo, self.s.sent_prev) {
+            let (cmd, predicted) = match (echo, prev) {
                 (Some(e), _) if e == (latest.v, latest.chi) => (latest, true),
                 (Some(e), Some(p)) if e == (p.v, p.chi) => (p, true),
                 (Some((v, c)), _) => (
@@ -706,8 +699,7 @@ impl Model for Tdpa {
                 ),
                 (None, _) => (latest, true),
             };
-            let trim_prev = cmd.trim;
-            let fl = self.u.f_applied - trim_prev;
+            let fl = self.u.f_applied - cmd.trim;
             let fn_ = self.u.f_lat_applied;
             let (s, c) = chi_act_prev.sin_cos();
             let e = Effort {
@@ -800,7 +792,7 @@ impl Model for Tdpa {
                 let sgn = self.side_sign();
                 let rel = [sgn * self.y.x_rel_hat, sgn * self.y.y_rel_hat];
                 // The effort that acts through this port: the scalar port stores no lateral energy.
-                let f = model.port_vector(kind, model.v_held, model.chi_held);
+                let f = model.held_vector(kind);
                 self.s.acc.e0 = self.p.e0_scale * popc::initial_budget(rel, f);
             }
         }
@@ -848,8 +840,17 @@ impl Model for Tdpa {
         self.set_effort_outputs(&model);
         self.s.v_sent = out.v;
         self.s.chi_sent = out.chi;
-        self.s.pending_applied = Some((dt, self.u.chi, self.trim()));
-        self.s.sent_prev = last_sent;
+        self.s.pending_applied = Some((dt, self.u.chi));
+        self.s.sent = [
+            Some(SentCmd {
+                v: out.v,
+                chi: out.chi,
+                f_pred: self.y.f_pred,
+                f_lat_pred: self.y.f_lat_pred,
+                trim: self.trim(),
+            }),
+            self.s.sent[0],
+        ];
         // The margin reported now pairs E_in of the previous step with the applied energy up to it;
         // the E_in used for this step's command pairs with its applied effort at the next step.
         self.set_account_outputs();

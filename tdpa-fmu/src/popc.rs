@@ -553,11 +553,13 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         p_sent: p_hat,
     };
     // Sized with the pessimistic power, a command's energy fits even when the applied effort is its
-    // model's scaled by 1 +- sigma. The trigger fires whenever W < -eps does: W(k) = credit -
-    // E_out,sent(k - 1) - ΔT max(P̂, 0), and pess(û) >= P̂.
+    // model's gain and slopes are off by up to sigma. The trigger fires whenever W < -eps does: W(k) =
+    // credit - E_out,sent(k - 1) - ΔT max(P̂, 0), and pess(û) >= P̂.
+    let f_h = model.held_vector(kind);
     let pess = |v: f64, c: f64| {
         let fl = flow_out(kind, v, c, v_land);
-        power_pessimistic(kind, model, v, c, v_land, settings.safety) + f_err * fl[0].hypot(fl[1])
+        power_pessimistic(kind, model, f_h, v, c, v_land, settings.safety)
+            + f_err * fl[0].hypot(fl[1])
     };
     // The energy already out: the larger of the predicted and the applied count (the vehicle's applied
     // effort with the commands sent, known up to k - 1), so a model error costs one step, not the sum.
@@ -1099,8 +1101,15 @@ mod solver_tests {
             let p = |l: f64| {
                 let (v, c) = path.at(l);
                 let fl = flow_out(PortKind::Scalar, v, c, v_land);
-                power_pessimistic(PortKind::Scalar, &m, v, c, v_land, s.safety)
-                    + f_err * fl[0].abs()
+                power_pessimistic(
+                    PortKind::Scalar,
+                    &m,
+                    m.held_vector(PortKind::Scalar),
+                    v,
+                    c,
+                    v_land,
+                    s.safety,
+                ) + f_err * fl[0].abs()
             };
             let target = if r.uniform() < 0.5 {
                 0.0

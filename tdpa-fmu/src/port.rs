@@ -119,6 +119,11 @@ impl EffortModel {
         }
     }
 
+    /// The effort through the port at the held command, runway axes, N.
+    pub fn held_vector(&self, kind: PortKind) -> [f64; 2] {
+        self.port_vector(kind, self.v_held, self.chi_held)
+    }
+
     /// The command at which the modelled effort vanishes (the admittance PC's end point), if the slopes
     /// allow one: V0 = V_held - f / df_dV (and chi0 = chi_held - f_lat / df_lat_dchi for the 2-D port).
     /// `slope_min` rejects slopes so small that V0 would be meaningless.
@@ -192,10 +197,12 @@ pub fn power_out(kind: PortKind, m: &EffortModel, v: f64, chi: f64, v_land: f64)
 /// beyond a bound of the clamped line, a slope error is not of this form either. Zero flow gives zero,
 /// so the flow-scaling path's end meets every target >= 0. sigma = 0 is [`power_out`]. An error of the
 /// effort at the held command itself (an offset, a lag) is not covered here: the PC adds it as e |y|
-/// ([`crate::popc`]).
+/// ([`crate::popc`]). `f_h` is the effort at the held command, [`EffortModel::held_vector`] (the same
+/// for every command a solve tries, so computed once).
 pub fn power_pessimistic(
     kind: PortKind,
     m: &EffortModel,
+    f_h: [f64; 2],
     v: f64,
     chi: f64,
     v_land: f64,
@@ -206,7 +213,6 @@ pub fn power_pessimistic(
         return p;
     }
     let f = m.port_vector(kind, v, chi);
-    let f_h = m.port_vector(kind, m.v_held, m.chi_held);
     let fl = flow_out(kind, v, chi, v_land);
     p + sigma * (p.abs() + (f[0] - f_h[0]).hypot(f[1] - f_h[1]) * fl[0].hypot(fl[1]))
 }
@@ -278,7 +284,8 @@ mod tests {
         for _ in 0..2000 {
             let v = 18.0 + 4.0 * r.uniform();
             let chi = 0.03 * (2.0 * r.uniform() - 1.0);
-            let pess = power_pessimistic(PortKind::Vector, &m, v, chi, v_land, sigma);
+            let f_h = m.held_vector(PortKind::Vector);
+            let pess = power_pessimistic(PortKind::Vector, &m, f_h, v, chi, v_land, sigma);
             let p = power_out(PortKind::Vector, &m, v, chi, v_land);
             for (s1, s2) in [
                 (0.8, 0.8),
@@ -299,7 +306,15 @@ mod tests {
         assert!(worst_without < -10.0, "{worst_without}");
         // Zero flow: zero, whatever sigma (the flow-scaling path's end).
         assert_eq!(
-            power_pessimistic(PortKind::Vector, &m, v_land, 0.0, v_land, sigma),
+            power_pessimistic(
+                PortKind::Vector,
+                &m,
+                m.held_vector(PortKind::Vector),
+                v_land,
+                0.0,
+                v_land,
+                sigma
+            ),
             0.0
         );
     }
