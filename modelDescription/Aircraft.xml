@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{d776776c-c5d9-8b1d-a567-5dd15fa7836a}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{2cde0fe5-f4c0-87af-8270-f6fd99355d72}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -589,6 +589,9 @@
     <ScalarVariable name="chi_des_applied" valueReference="172" description="Course command that T_cmd_applied and F_lat_cmd_applied belong to" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="t_cmd_hold" valueReference="173" description="Autopilot period in use (dt_autopilot rounded up to whole internal steps): the autopilot reads V_k_des and chi_des only at its ticks and keeps them in effect until the next, so a TDPA reserves a command&apos;s energy over this time" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -664,6 +667,7 @@
       <Unknown index="171" dependencies="" dependenciesKind=""/>
       <Unknown index="172" dependencies="" dependenciesKind=""/>
       <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19"/>
@@ -738,6 +742,7 @@
       <Unknown index="171"/>
       <Unknown index="172"/>
       <Unknown index="173"/>
+      <Unknown index="174"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

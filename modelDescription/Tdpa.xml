@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{e02b2163-eee7-8022-a876-bb3ff2b80ca3}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{92284fe1-27cd-8439-a3d3-8475c7c456b4}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -512,6 +512,9 @@
     </ScalarVariable>
     <ScalarVariable name="chi_applied" valueReference="151" description="Course command the applied effort belongs to, echoed by the vehicle (chi_des_applied)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_cmd_hold" valueReference="152" description="Longest time the vehicle keeps a command it read in effect (the aircraft&apos;s autopilot period, t_cmd_hold): the PC reserves the command&apos;s energy over it, rounded up to whole communication steps; 0: the vehicle reads every command (one step)" causality="input" variability="continuous">
+      <Real unit="s" min="0" max="60" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -262,6 +262,9 @@ pub struct Aircraft {
     va_h_held: (f64, f64),
     ap_phase: f64,
     ap_period: f64,
+    /// The speed and course commands the present law was evaluated with, m/s, rad: the effort line's
+    /// reference.
+    law_cmd: (f64, f64),
     /// The effort line of the present law, computed on the first read after the law changed (the layer
     /// reads every output after each communication step; the internal steps never need it).
     #[serde(skip)]
@@ -477,6 +480,7 @@ impl Aircraft {
         law.wind_ned = wind_ned;
         law.r = x[ix::R];
         self.law_dt = dt;
+        self.law_cmd = (v_k_des, chi_des);
         self.law_stale = false;
         self.law_now = true;
         self.line_cache.set(None);
@@ -544,12 +548,27 @@ impl Aircraft {
     }
 
     fn refresh_law(&mut self, dt: f64) {
+        self.refresh_law_with(dt, self.u.v_k_des, self.u.chi_des);
+    }
+
+    /// The law at the present state for the speed and course commands in effect, the ones read at the
+    /// last tick (`cmd_held`), and the present height command: what the outputs describe at a
+    /// communication point. Between ticks of a slower autopilot the inputs may already hold a command
+    /// that the autopilot has not read (and may never read); the effort line is referenced to the
+    /// command in effect, which is also the one `V_k_des_applied` echoes, so a TDPA can take the echo
+    /// as the line's held command in every master.
+    fn refresh_law_held(&mut self, dt: f64) {
+        let (v, chi) = self.cmd_held;
+        self.refresh_law_with(dt, v, chi);
+    }
+
+    fn refresh_law_with(&mut self, dt: f64, v_k_des: f64, chi_des: f64) {
         let hc = HeightCmd {
             h_des: self.u.h_des,
             h_dot_des: self.u.h_dot_des,
             flare: self.u.flare,
         };
-        self.evaluate_law(dt, self.u.v_k_des, self.u.chi_des, hc);
+        self.evaluate_law(dt, v_k_des, chi_des, hc);
     }
 
     /// The thrust command over the whole range of speed commands (effort-model outputs, computed on read).
@@ -562,7 +581,7 @@ impl Aircraft {
         }
         let l = self
             .tecs
-            .effort_line(&self.law.tecs, &self.law.meas, self.u.v_k_des);
+            .effort_line(&self.law.tecs, &self.law.meas, self.law_cmd.0);
         self.line_cache.set(Some(l));
         l
     }
@@ -809,7 +828,10 @@ impl Model for Aircraft {
         let tick = self.ap_phase >= self.ap_period - 1e-6 * dt;
         if tick {
             let period = self.autopilot_period(dt);
-            if self.law_stale || !self.law_now || period != self.law_dt {
+            // (The law of the last communication point is for the commands in effect; a tick reads the
+            // inputs.)
+            let cmd_in = (self.u.v_k_des, self.u.chi_des);
+            if self.law_stale || !self.law_now || period != self.law_dt || self.law_cmd != cmd_in {
                 self.refresh_law(period);
             }
             let law = &self.law;
@@ -899,7 +921,7 @@ impl Model for Aircraft {
         let h = -self.x[ix::PD];
         if h < self.p.h_crash {
             // The outputs describe the end state.
-            self.refresh_law(self.ap_period);
+            self.refresh_law_held(self.ap_period);
             return Ok(StepOutcome::Terminate(format!(
                 "aircraft hit the ground at t = {:.3} s: h = {:.2} m below h_crash = {} m (x = {:.1} m, y = {:.1} m, V_k = {:.1} m/s)",
                 self.t,
@@ -921,7 +943,7 @@ impl Model for Aircraft {
         // Every output describes the present instant: the law at the state reached. At a tick (the
         // usual case: communication points on the autopilot's grid) the next step applies it as is.
         if self.initialized && !self.law_now && self.carried.is_none() {
-            self.refresh_law(self.ap_period);
+            self.refresh_law_held(self.ap_period);
         }
     }
 

@@ -730,4 +730,12 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         |m| m.cmd_applied.1,
     )
     .unit("rad");
+    t.output(
+        "t_cmd_hold",
+        "Autopilot period in use (dt_autopilot rounded up to whole internal steps): the autopilot reads \
+        V_k_des and chi_des only at its ticks and keeps them in effect until the next, so a TDPA \
+        reserves a command's energy over this time",
+        |m| m.ap_period,
+    )
+    .unit("s");
 }

@@ -235,3 +235,60 @@ fn clamped_line_gives_the_thrust_command_of_every_speed_command() {
         "{n_line} / {n_clamped} / {n_under}"
     );
 }
+
+/// A slower autopilot (`dt_autopilot` = two communication steps) reads its commands only at its
+/// ticks: between them the command written is not in effect, the applied effort stays the tick's, and
+/// the echo stays the tick's command. The effort line is referenced to the command in effect (the
+/// echo), so `T_cmd + dT_cmd_dV (V' - V_k_des_applied)` still predicts the thrust command of the next
+/// tick, and `t_cmd_hold` publishes the period a TDPA reserves a command's energy over.
+#[test]
+fn between_ticks_the_effort_line_is_referenced_to_the_command_in_effect() {
+    let mut inst = init_with(&[("dt_autopilot", 2.0 * H)]);
+    run(&mut inst, 6.0, H, |t, i| {
+        if t >= 1.0 {
+            i.set("V_k_des", 21.5);
+            i.set("h_des", 18.0);
+            i.set("chi_des", 0.3);
+        }
+    });
+    assert_eq!(inst.get("t_cmd_hold"), 2.0 * H);
+    let (mut worst, mut worst_lat): (f64, f64) = (0.0, 0.0);
+    let (mut n_tick, mut n_held) = (0, 0);
+    for k in 0..2000 {
+        let t = 6.0 + k as f64 * H;
+        let v_new = 21.0 + 0.8 * (0.3 * t).sin() + if k % 3 == 0 { 0.05 } else { -0.05 };
+        let chi_new = 0.3 + 0.05 * (0.2 * t).sin();
+        // Read before the write: a write makes the layer's lazy recalculation evaluate the law for the
+        // inputs.
+        let (t_cmd, slope, lat, lslope) = (
+            inst.get("T_cmd"),
+            inst.get("dT_cmd_dV"),
+            inst.get("F_lat_cmd"),
+            inst.get("dF_lat_dchi"),
+        );
+        let (v_eff, chi_eff) = (inst.get("V_k_des_applied"), inst.get("chi_des_applied"));
+        let (held, held_lat) = (inst.get("T_cmd_applied"), inst.get("F_lat_cmd_applied"));
+        assert_eq!(inst.set("V_k_des", v_new), Status::Ok);
+        assert_eq!(inst.set("chi_des", chi_new), Status::Ok);
+        assert_eq!(inst.do_step(t, H), Status::Ok);
+        let (applied, applied_lat) = (inst.get("T_cmd_applied"), inst.get("F_lat_cmd_applied"));
+        if inst.get("V_k_des_applied") == v_new {
+            // A tick read the new command: the line from the command in effect predicts it.
+            n_tick += 1;
+            assert_eq!(inst.get("chi_des_applied"), chi_new);
+            worst = worst.max((applied - (t_cmd + slope * (v_new - v_eff))).abs());
+            worst_lat = worst_lat.max((applied_lat - (lat + lslope * (chi_new - chi_eff))).abs());
+        } else {
+            // Between ticks: the tick's effort and command stay in effect.
+            n_held += 1;
+            assert_eq!(inst.get("V_k_des_applied"), v_eff);
+            assert_eq!((applied, applied_lat), (held, held_lat));
+        }
+    }
+    println!(
+        "{n_tick} ticks, {n_held} held: thrust worst {worst:.2e} N, lateral {worst_lat:.2e} N"
+    );
+    assert!(n_tick == 1000 && n_held == 1000, "{n_tick} / {n_held}");
+    assert!(worst < 1e-9, "worst {worst} N");
+    assert!(worst_lat < 1e-9, "worst {worst_lat} N");
+}

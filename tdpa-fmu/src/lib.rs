@@ -135,6 +135,10 @@ pub struct Inputs {
     /// speed: not connected, the command this FMU sent at the previous step is taken.
     pub v_applied: f64,
     pub chi_applied: f64,
+    /// The longest time the vehicle keeps a command it read in effect (aircraft: `t_cmd_hold`, its
+    /// autopilot period), s; the PC reserves the command's energy over it, rounded up to whole
+    /// communication steps. 0 (not connected): the vehicle reads every command, one step.
+    pub t_cmd_hold: f64,
     pub x_r: f64,
     pub y_r: f64,
     pub vx_r: f64,
@@ -195,6 +199,7 @@ impl Inputs {
             f_lat_applied: 0.0,
             v_applied: -1.0,
             chi_applied: 0.0,
+            t_cmd_hold: 0.0,
             x_r: 0.0,
             y_r: 0.0,
             vx_r: 0.0,
@@ -813,6 +818,7 @@ impl Model for Tdpa {
                 chi_hat,
                 v_land,
                 dt,
+                dt_hold: hold_horizon(self.u.t_cmd_hold, dt),
                 enabled: self.u.tdpa_on,
                 settings: &settings,
                 f_err: e_err,
@@ -861,6 +867,14 @@ impl Model for Tdpa {
     }
 }
 
+/// The PC's reserve horizon for a vehicle that keeps a command in effect for up to `t_cmd_hold` (s): whole
+/// communication steps of length `dt`, at least one (a command is in effect for the next step). A
+/// relative tolerance keeps an autopilot period of exactly n steps at n despite rounding.
+fn hold_horizon(t_cmd_hold: f64, dt: f64) -> f64 {
+    let n = (t_cmd_hold / dt * (1.0 - 1e-9)).ceil();
+    if n.is_finite() && n > 1.0 { n * dt } else { dt }
+}
+
 fmi2_export::export_fmu!(Tdpa);
 
 #[cfg(test)]
@@ -876,5 +890,19 @@ mod tests {
         assert!(m.validate().is_ok());
         m.p.pc_path = 2;
         assert!(m.validate().is_err());
+    }
+
+    #[test]
+    fn the_reserve_horizon_is_whole_steps_of_the_vehicles_hold() {
+        let dt = 0.01;
+        // A vehicle that reads every command (or no connection): one step.
+        for t_cmd_hold in [0.0, 0.005, 0.01, -1.0, f64::NAN, f64::INFINITY] {
+            assert_eq!(hold_horizon(t_cmd_hold, dt), dt, "{t_cmd_hold}");
+        }
+        // An autopilot that ticks every second step holds a command for two; a period between whole
+        // steps rounds up.
+        assert_eq!(hold_horizon(0.02, dt), 2.0 * dt);
+        assert_eq!(hold_horizon(0.015, dt), 2.0 * dt);
+        assert_eq!(hold_horizon(0.03 + 1e-15, dt), 3.0 * dt);
     }
 }

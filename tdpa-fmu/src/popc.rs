@@ -512,6 +512,12 @@ pub struct PcInput<'a> {
     pub v_land: f64,
     /// Real step ΔT, s.
     pub dt: f64,
+    /// Reserve horizon, s (>= `dt`): the longest time the vehicle may keep this command in effect. A
+    /// vehicle whose controller reads its commands only at its own ticks (the aircraft's sampled
+    /// autopilot, `dt_autopilot` longer than the communication step) holds the command read at a tick
+    /// over several steps, and each of them draws the command's power again; the PC therefore sizes
+    /// the command so that `dt_hold` times its power fits. `dt` when the vehicle reads every command.
+    pub dt_hold: f64,
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
     pub settings: &'a PcSettings,
@@ -531,10 +537,13 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         chi_hat,
         v_land,
         dt,
+        dt_hold,
         enabled,
         settings,
         f_err,
     } = *inp;
+    // Never less than one step: the command is in effect for at least the next one.
+    let dt_hold = dt_hold.max(dt);
     let p_hat = power_out(kind, model, v_hat, chi_hat, v_land);
     let e_pc_prev = acc.e_pc();
     acc.e_out += dt * p_hat.max(0.0);
@@ -564,13 +573,14 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     // The energy already out: the larger of the predicted and the applied count (the vehicle's applied
     // effort with the commands sent, known up to k - 1), so a model error costs one step, not the sum.
     let spent = acc.e_out_sent.max(acc.e_out_applied);
-    let trigger = acc.credit() - spent - dt * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
+    let trigger = acc.credit() - spent - dt_hold * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
     if enabled && trigger {
-        // Energy available for this step's output: what entered minus what has left so far. A deficit
-        // (only possible within eps, or after an incomplete step) cannot be paid back with negative
-        // power under eq. 7's positive-part bookkeeping, so the target is at least "no output power".
+        // Energy available for this command's output: what entered minus what has left so far. A
+        // deficit (only possible within eps, or after an incomplete step) cannot be paid back with
+        // negative power under eq. 7's positive-part bookkeeping, so the target is at least "no output
+        // power". Spread over the reserve horizon: the command may draw it for dt_hold.
         let avail = (acc.credit() - spent).max(0.0);
-        let target = avail / dt;
+        let target = avail / dt_hold;
         let mut path = choose_path(kind, model, v_hat, chi_hat, v_land, settings);
         let power = |path: &Path, l: f64| {
             let (v, c) = path.at(l);
@@ -660,6 +670,7 @@ mod tests {
             chi_hat: 0.0,
             v_land: 20.0,
             dt: 0.01,
+            dt_hold: 0.01,
             enabled: true,
             settings: s,
             f_err: 0.0,
@@ -861,6 +872,49 @@ mod tests {
     }
 
     #[test]
+    fn a_command_held_over_several_steps_is_sized_for_the_whole_hold() {
+        // A vehicle that keeps the command in effect for two steps (an autopilot ticking every second
+        // communication point) draws its power twice: with dt_hold = 2 dt both steps fit what is
+        // available; sized for one step, the second overdraws.
+        let m = model(12.0, 5.5);
+        for path in BOTH_PATHS {
+            let s = on_path(path);
+            let mut a = Accounts {
+                e_in_r: 0.2,
+                ..Default::default()
+            };
+            let o = pc_step(
+                &mut a,
+                &PcInput {
+                    dt_hold: 0.02,
+                    ..input(&m, 25.0, &s)
+                },
+            );
+            let held = 0.02 * m.long(o.v) * (o.v - 20.0);
+            assert!(o.active && held <= 0.2 + 1e-12, "{path:?}: {held}");
+            let mut b = Accounts {
+                e_in_r: 0.2,
+                ..Default::default()
+            };
+            let o = pc_step(&mut b, &input(&m, 25.0, &s));
+            assert!(0.02 * m.long(o.v) * (o.v - 20.0) > 0.2 + 1e-6, "{path:?}");
+            // A hold shorter than the step is one step.
+            let mut c = Accounts {
+                e_in_r: 0.2,
+                ..Default::default()
+            };
+            let short = pc_step(
+                &mut c,
+                &PcInput {
+                    dt_hold: 0.001,
+                    ..input(&m, 25.0, &s)
+                },
+            );
+            assert_eq!(short.v, o.v, "{path:?}");
+        }
+    }
+
+    #[test]
     fn a_measured_absolute_effort_error_is_allowed_for() {
         // The vehicle applies 3 N more than its model says (an offset); with f_err = 3 N the energy
         // it really takes fits what is available, without it the same error overdraws.
@@ -999,6 +1053,7 @@ mod tests {
             chi_hat: 0.3,
             v_land: 20.0,
             dt: 0.01,
+            dt_hold: 0.01,
             enabled: true,
             settings: &s,
             f_err: 0.0,

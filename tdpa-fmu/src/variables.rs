@@ -646,4 +646,13 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         fmi2_export::field!(u.chi_applied),
     )
     .unit("rad");
+    t.input(
+        "t_cmd_hold",
+        "Longest time the vehicle keeps a command it read in effect (the aircraft's autopilot period, \
+        t_cmd_hold): the PC reserves the command's energy over it, rounded up to whole communication \
+        steps; 0: the vehicle reads every command (one step)",
+        fmi2_export::field!(u.t_cmd_hold),
+    )
+    .unit("s")
+    .range(0.0, 60.0);
 }

@@ -970,3 +970,102 @@ fn passivity_holds_in_a_jacobi_master() {
         );
     }
 }
+
+/// R8 with a slower autopilot: `dt_autopilot` of two and three communication steps, in the SSD's
+/// stepping order and in a Jacobi master, still air, 0.1 and 0.9 s. The autopilot reads its speed and
+/// course commands only at its ticks and keeps them in effect until the next, so every step of the
+/// hold draws the command's power again: the aircraft publishes its period (`t_cmd_hold`) and the PC
+/// reserves a command's energy over it, and the aircraft's effort line is referenced to the command in
+/// effect (the echo). The true margin is recomputed from the recorded efforts with the command each
+/// vehicle reports it applied (`V_k_des_applied`, `chi_des_applied`), and the FMU's `margin` must equal
+/// it. Before: -0.18 / -0.19 J (aircraft, 0.1 / 0.9 s, 0.02 s, Gauss-Seidel); with the reserve alone
+/// -0.022 J; the default autopilot under a 2.5 ms step -0.049 / -0.051 J.
+#[test]
+fn passivity_holds_with_a_slower_autopilot() {
+    let sys = system();
+    let mut worst = Vec::new();
+    // (master, dt_autopilot, communication step): two and three steps per tick, and the default 5 ms
+    // autopilot under a 2.5 ms step (which also ticks every second step).
+    let mut cases = Vec::new();
+    for algorithm in [Algorithm::GaussSeidel, Algorithm::Jacobi] {
+        for dt_ap in [0.02, 0.03] {
+            cases.push((algorithm, dt_ap, 0.01));
+        }
+    }
+    cases.push((Algorithm::GaussSeidel, 0.005, 0.0025));
+    for (algorithm, dt_ap, h) in cases {
+        for d in [0.1, 0.9] {
+            let mut sets = delay_sets(d, true);
+            sets.push("aircraft.turbulence=0".into());
+            sets.push(format!("aircraft.dt_autopilot={dt_ap}"));
+            let mut names: Vec<String> = ["a", "g"]
+                .iter()
+                .flat_map(|s| {
+                    ["fx_sent", "fy_sent", "E_in", "E0", "v_land", "margin"]
+                        .map(move |v| format!("tdpa_{s}.{v}"))
+                })
+                .collect();
+            for inst in ["aircraft", "ugv"] {
+                names.push(format!("{inst}.V_k_des_applied"));
+                names.push(format!("{inst}.chi_des_applied"));
+            }
+            names.push("ugv.landed".into());
+            let mut sim = Simulation::new(
+                sys,
+                Options {
+                    stop_time: Some(150.0),
+                    step_size: Some(h),
+                    algorithm,
+                    ssv_files: vec![ssv("fig9.ssv")],
+                    sets,
+                    stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
+                    record: names,
+                    decimation: 1,
+                    ..Options::default()
+                },
+            )
+            .expect("simulation");
+            sim.run().expect("run");
+            let s = sim.take_series();
+            let case = format!("{algorithm:?}, dt_autopilot {dt_ap} s, step {h} s, {d} s");
+            assert!(
+                col(&s, "ugv.landed").last() == Some(&1.0),
+                "{case}: no landing"
+            );
+            for (side, inst) in [("a", "aircraft"), ("g", "ugv")] {
+                let c = |v: &str| col(&s, &format!("tdpa_{side}.{v}"));
+                let (fx, fy, e_in, e0, v_land) =
+                    (c("fx_sent"), c("fy_sent"), c("E_in"), c("E0"), c("v_land"));
+                let (v, chi) = (
+                    col(&s, &format!("{inst}.V_k_des_applied")),
+                    col(&s, &format!("{inst}.chi_des_applied")),
+                );
+                let fmu_margin = c("margin");
+                let (mut out, mut min, mut off) = (0.0, f64::INFINITY, 0.0f64);
+                // The effort the TDPA sends at row k is the one the vehicle applied in its step
+                // that ended at row k - 1, with the command it echoed there.
+                for k in 2..s.len() {
+                    let dt = s.times[k] - s.times[k - 1];
+                    let p = fx[k] * (v[k - 1] * chi[k - 1].cos() - v_land[k])
+                        + fy[k] * v[k - 1] * chi[k - 1].sin();
+                    out += dt * p.max(0.0);
+                    let m = e_in[k - 1] + e0[k] - out;
+                    min = f64::min(min, m);
+                    off = off.max((m - fmu_margin[k]).abs());
+                }
+                assert!(
+                    off < 1e-6,
+                    "{case}, tdpa_{side}: margin differs from the recomputation by {off} J"
+                );
+                worst.push((case.clone(), side, min));
+            }
+        }
+    }
+    eprintln!("{worst:?}");
+    for (case, side, m) in &worst {
+        assert!(
+            m >= &-MARGIN_TOL,
+            "R8 {case}, tdpa_{side}: {m} J\n{worst:?}"
+        );
+    }
+}
