@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{2cde0fe5-f4c0-87af-8270-f6fd99355d72}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{9f966b15-f317-85cb-adc8-a84137360089}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -190,7 +190,7 @@
     <ScalarVariable name="T" valueReference="39" description="Thrust at the present throttle and airspeed" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="T_cmd" valueReference="40" description="Thrust commanded by TECS at the present state for the held V_k_des (effort of the energy port)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_cmd" valueReference="40" description="Thrust commanded by TECS at the present state for the speed command in effect (V_k_des_applied; effort of the energy port)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="T_trim" valueReference="41" description="Thrust for level trim at the present airspeed" causality="output" variability="continuous" initial="calculated">
@@ -202,7 +202,7 @@
     <ScalarVariable name="dT_cmd_dh" valueReference="43" description="Exact slope of T_cmd with respect to h_des at the present state (0 while a limit acts)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="T_line" valueReference="44" description="Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V&apos;) = clamp(T_line + dT_line_dV (V&apos; - V_k_des), T_cmd_lo, T_cmd_hi) exactly" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_line" valueReference="44" description="Thrust command of the speed command in effect (V_k_des_applied) with the speed-path limits removed: the next tick&apos;s T_cmd(V&apos;) = clamp(T_line + dT_line_dV (V&apos; - V_k_des_applied), T_cmd_lo, T_cmd_hi) exactly" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="dT_line_dV" valueReference="45" description="Slope of T_line with respect to V_k_des" causality="output" variability="continuous" initial="calculated">

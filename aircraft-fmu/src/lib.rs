@@ -555,8 +555,10 @@ impl Aircraft {
     /// last tick (`cmd_held`), and the present height command: what the outputs describe at a
     /// communication point. Between ticks of a slower autopilot the inputs may already hold a command
     /// that the autopilot has not read (and may never read); the effort line is referenced to the
-    /// command in effect, which is also the one `V_k_des_applied` echoes, so a TDPA can take the echo
-    /// as the line's held command in every master.
+    /// command in effect. When the ticks fall on communication points that is also the command
+    /// `V_k_des_applied` echoes (the echo is taken at a step's first sub-step, so a tick inside a step
+    /// makes them differ), and a TDPA can take the echo as the line's held command in any master that
+    /// reads the outputs before it writes the inputs.
     fn refresh_law_held(&mut self, dt: f64) {
         let (v, chi) = self.cmd_held;
         self.refresh_law_with(dt, v, chi);
@@ -940,15 +942,20 @@ impl Model for Aircraft {
     }
 
     fn end_step(&mut self, _t: f64) {
-        // Every output describes the present instant: the law at the state reached. At a tick (the
-        // usual case: communication points on the autopilot's grid) the next step applies it as is.
+        // Every output describes the present instant: the law at the state reached, for the command in
+        // effect. At a tick whose inputs equal that command (the default: the autopilot ticks at every
+        // communication point and reads the command written there) the next step applies it as is.
         if self.initialized && !self.law_now && self.carried.is_none() {
             self.refresh_law_held(self.ap_period);
         }
     }
 
     fn calculate(&mut self, _t: f64) {
-        if self.initialized && self.law_stale {
+        // A write then a read (before fmi2DoStep) gives the law for the inputs just written, the
+        // command the next tick reads (not the command in effect between ticks of a slower autopilot:
+        // the SSD's master and Jacobi masters read the outputs before they write). While carried the
+        // law stays the carried one (no effort).
+        if self.initialized && self.law_stale && self.carried.is_none() {
             let dt = self.law_dt;
             self.refresh_law(dt);
         }

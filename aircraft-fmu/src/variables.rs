@@ -271,8 +271,8 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     .depends_on(THRUST);
     t.output(
         "T_cmd",
-        "Thrust commanded by TECS at the present state for the held V_k_des (effort of the energy \
-        port)",
+        "Thrust commanded by TECS at the present state for the speed command in effect \
+        (V_k_des_applied; effort of the energy port)",
         |m| m.law.tecs.t_cmd,
     )
     .unit("N")
@@ -299,8 +299,9 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
     .unit("N/m");
     t.output(
         "T_line",
-        "Thrust command of the held V_k_des with the speed-path limits removed: T_cmd(V') = \
-        clamp(T_line + dT_line_dV (V' - V_k_des), T_cmd_lo, T_cmd_hi) exactly",
+        "Thrust command of the speed command in effect (V_k_des_applied) with the speed-path limits \
+        removed: the next tick's T_cmd(V') = clamp(T_line + dT_line_dV (V' - V_k_des_applied), \
+        T_cmd_lo, T_cmd_hi) exactly",
         |m| m.effort_line().t_line,
     )
     .unit("N")

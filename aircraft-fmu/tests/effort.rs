@@ -266,6 +266,13 @@ fn between_ticks_the_effort_line_is_referenced_to_the_command_in_effect() {
             inst.get("F_lat_cmd"),
             inst.get("dF_lat_dchi"),
         );
+        // The clamped line the SSD connects to the TDPA.
+        let (line, line_slope, lo, hi) = (
+            inst.get("T_line"),
+            inst.get("dT_line_dV"),
+            inst.get("T_cmd_lo"),
+            inst.get("T_cmd_hi"),
+        );
         let (v_eff, chi_eff) = (inst.get("V_k_des_applied"), inst.get("chi_des_applied"));
         let (held, held_lat) = (inst.get("T_cmd_applied"), inst.get("F_lat_cmd_applied"));
         assert_eq!(inst.set("V_k_des", v_new), Status::Ok);
@@ -277,6 +284,8 @@ fn between_ticks_the_effort_line_is_referenced_to_the_command_in_effect() {
             n_tick += 1;
             assert_eq!(inst.get("chi_des_applied"), chi_new);
             worst = worst.max((applied - (t_cmd + slope * (v_new - v_eff))).abs());
+            let clamped = (line + line_slope * (v_new - v_eff)).max(lo).min(hi);
+            worst = worst.max((applied - clamped).abs());
             worst_lat = worst_lat.max((applied_lat - (lat + lslope * (chi_new - chi_eff))).abs());
         } else {
             // Between ticks: the tick's effort and command stay in effect.

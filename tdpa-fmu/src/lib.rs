@@ -27,7 +27,7 @@ use epoch::{Epoch, epoch_from_lane};
 use fmi2_export::{Model, ModelError, ModelInfo, StepOutcome, VarTable};
 use landing::{LandingParams, LandingSm};
 use model_error::{EffortError, EffortErrorParams};
-use popc::{Accounts, PcInput, PcPath, PcSettings, pc_step};
+use popc::{Accounts, PcInput, PcPath, PcSettings, Unseen, pc_step};
 use port::{Effort, EffortModel, PortKind, held_effort_gap, power_in, power_of};
 use sensor::{SensorError, SensorParams};
 use serde::{Deserialize, Serialize};
@@ -681,6 +681,9 @@ impl Model for Tdpa {
         //    before it. Without an echo, the previous step's command.
         self.set_sent_effort(None);
         let mut applied_prev = None;
+        // The power of that applied effort with its command, W: what a vehicle holding the command
+        // draws again at its next step.
+        let mut p_held = 0.0;
         let echo = (self.u.v_applied >= 0.0
             && self.u.v_applied.is_finite()
             && self.u.chi_applied.is_finite())
@@ -713,6 +716,7 @@ impl Model for Tdpa {
                 vec: [fl * c - fn_ * s, fl * s + fn_ * c],
             };
             let p = power_of(kind, &e, cmd.v, cmd.chi, v_land);
+            p_held = p;
             self.s.acc.e_out_applied += dt_prev * p.max(0.0);
             self.set_sent_effort(Some(&e));
             // For the held-effort gap: the same effort on the trim reference of this step's model.
@@ -809,6 +813,15 @@ impl Model for Tdpa {
             0.0
         };
         self.y.e_err = e_err;
+        let dt_hold = hold_horizon(self.u.t_cmd_hold, dt);
+        let unseen = (dt_hold > dt).then(|| {
+            let (v_prev, chi_prev) = self.s.sent[0].map_or((v_land, 0.0), |c| (c.v, c.chi));
+            Unseen {
+                p_held,
+                v_prev,
+                chi_prev,
+            }
+        });
         let out = pc_step(
             &mut self.s.acc,
             &PcInput {
@@ -818,7 +831,8 @@ impl Model for Tdpa {
                 chi_hat,
                 v_land,
                 dt,
-                dt_hold: hold_horizon(self.u.t_cmd_hold, dt),
+                dt_hold,
+                unseen,
                 enabled: self.u.tdpa_on,
                 settings: &settings,
                 f_err: e_err,

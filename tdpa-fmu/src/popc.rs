@@ -518,6 +518,10 @@ pub struct PcInput<'a> {
     /// over several steps, and each of them draws the command's power again; the PC therefore sizes
     /// the command so that `dt_hold` times its power fits. `dt` when the vehicle reads every command.
     pub dt_hold: f64,
+    /// With a vehicle that holds its commands (`dt_hold` > `dt`): the step it takes while this
+    /// command is sized, whose draw the PC has not seen yet (in a Jacobi master the vehicle steps at
+    /// the same time as this FMU). See [`Unseen`]; `None` when the vehicle reads every command.
+    pub unseen: Option<Unseen>,
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
     pub settings: &'a PcSettings,
@@ -526,6 +530,23 @@ pub struct PcInput<'a> {
     /// the gap between the model's effort at the held command and the effort applied with it
     /// ([`crate::port::held_effort_gap`]): an error at the held command (offset, lag, noise).
     pub f_err: f64,
+}
+
+/// The vehicle's step that runs while a command is sized and whose applied effort is not known yet,
+/// for a vehicle that holds its commands over several steps. In the SSD's stepping order that step is
+/// the one the new command acts in (its draw is in the command's own reserve); in a Jacobi master it is
+/// one step earlier, and the vehicle draws there either the power of the command in effect (held since
+/// its tick: `p_held`, the power of the last applied effort with its command) or, when a tick falls at
+/// that step, the power of the command sent at the previous step (`v_prev`, `chi_prev`). Without this,
+/// a command read at the next tick was sized with the draw of an unread command in that step's place:
+/// measured -0.146 J in a Jacobi master at `dt_autopilot` = 0.03 s, 0.5 s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unseen {
+    /// Power of the last applied effort with the command it belongs to, W.
+    pub p_held: f64,
+    /// The command sent at the previous step, m/s and rad.
+    pub v_prev: f64,
+    pub chi_prev: f64,
 }
 
 /// One observer + controller step on the consumed TDPN. Updates E_out and E_out,sent.
@@ -538,6 +559,7 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         v_land,
         dt,
         dt_hold,
+        unseen,
         enabled,
         settings,
         f_err,
@@ -572,7 +594,12 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     };
     // The energy already out: the larger of the predicted and the applied count (the vehicle's applied
     // effort with the commands sent, known up to k - 1), so a model error costs one step, not the sum.
-    let spent = acc.e_out_sent.max(acc.e_out_applied);
+    // A held command's unseen step (a Jacobi master) draws one of two known powers; the larger counts.
+    let e_unseen = unseen.map_or(0.0, |u| {
+        let p = u.p_held.max(pess(u.v_prev, u.chi_prev));
+        if p.is_finite() { dt * p.max(0.0) } else { 0.0 }
+    });
+    let spent = acc.e_out_sent.max(acc.e_out_applied + e_unseen);
     let trigger = acc.credit() - spent - dt_hold * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
     if enabled && trigger {
         // Energy available for this command's output: what entered minus what has left so far. A
@@ -671,6 +698,7 @@ mod tests {
             v_land: 20.0,
             dt: 0.01,
             dt_hold: 0.01,
+            unseen: None,
             enabled: true,
             settings: s,
             f_err: 0.0,
@@ -915,6 +943,102 @@ mod tests {
     }
 
     #[test]
+    fn the_hold_alone_can_trigger_the_pc() {
+        // One step of the command's (pessimistic) power fits what is available, two do not: sized for
+        // one step the PC leaves the command alone, sized for the hold it acts.
+        let m = model(12.0, 5.5);
+        for path in BOTH_PATHS {
+            let s = on_path(path);
+            let p = power_pessimistic(
+                PortKind::Scalar,
+                &m,
+                m.held_vector(PortKind::Scalar),
+                21.0,
+                0.0,
+                20.0,
+                s.safety,
+            );
+            let credit = 1.5 * 0.01 * p;
+            let fresh = || Accounts {
+                e_in_r: credit,
+                ..Default::default()
+            };
+            let one = pc_step(&mut fresh(), &input(&m, 21.0, &s));
+            assert!(!one.active && one.v == 21.0, "{path:?}");
+            let two = pc_step(
+                &mut fresh(),
+                &PcInput {
+                    dt_hold: 0.02,
+                    ..input(&m, 21.0, &s)
+                },
+            );
+            let held = 0.02 * m.long(two.v) * (two.v - 20.0);
+            assert!(
+                two.active && held <= credit + 1e-12,
+                "{path:?}: {held} > {credit}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_unseen_step_of_a_held_command_is_counted_as_spent() {
+        // In a Jacobi master the vehicle's step that runs while the command is sized draws the held
+        // command's power (here 8 W) or the previous command's, whichever is larger: with it counted,
+        // that step and the new command's hold together fit what is available.
+        let m = model(12.0, 5.5);
+        let s = PcSettings::default();
+        let credit = 0.2;
+        for (p_held, v_prev) in [(8.0, 20.0), (0.0, 20.7)] {
+            let unseen = Unseen {
+                p_held,
+                v_prev,
+                chi_prev: 0.0,
+            };
+            let draw = 0.01
+                * p_held.max(power_pessimistic(
+                    PortKind::Scalar,
+                    &m,
+                    m.held_vector(PortKind::Scalar),
+                    v_prev,
+                    0.0,
+                    20.0,
+                    s.safety,
+                ));
+            assert!(draw > 0.05, "{draw}");
+            let mut a = Accounts {
+                e_in_r: credit,
+                ..Default::default()
+            };
+            let o = pc_step(
+                &mut a,
+                &PcInput {
+                    dt_hold: 0.02,
+                    unseen: Some(unseen),
+                    ..input(&m, 25.0, &s)
+                },
+            );
+            let held = 0.02 * m.long(o.v) * (o.v - 20.0);
+            assert!(
+                o.active && draw + held <= credit + 1e-12,
+                "{p_held}: {draw} + {held}"
+            );
+            // Without it the hold alone is sized against the whole credit and overdraws with the draw.
+            let mut b = Accounts {
+                e_in_r: credit,
+                ..Default::default()
+            };
+            let o = pc_step(
+                &mut b,
+                &PcInput {
+                    dt_hold: 0.02,
+                    ..input(&m, 25.0, &s)
+                },
+            );
+            assert!(draw + 0.02 * m.long(o.v) * (o.v - 20.0) > credit + 1e-6);
+        }
+    }
+
+    #[test]
     fn a_measured_absolute_effort_error_is_allowed_for() {
         // The vehicle applies 3 N more than its model says (an offset); with f_err = 3 N the energy
         // it really takes fits what is available, without it the same error overdraws.
@@ -1054,6 +1178,7 @@ mod tests {
             v_land: 20.0,
             dt: 0.01,
             dt_hold: 0.01,
+            unseen: None,
             enabled: true,
             settings: &s,
             f_err: 0.0,
