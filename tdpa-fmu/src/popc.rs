@@ -520,7 +520,10 @@ pub struct PcInput<'a> {
     pub dt_hold: f64,
     /// With a vehicle that holds its commands (`dt_hold` > `dt`): the step it takes while this
     /// command is sized, whose draw the PC has not seen yet (in a Jacobi master the vehicle steps at
-    /// the same time as this FMU). See [`Unseen`]; `None` when the vehicle reads every command.
+    /// the same time as this FMU). See [`Unseen`]; `None` when the vehicle reads every command. The
+    /// FMU passes it in every master while the hold is longer than a step (it cannot tell the masters
+    /// apart): in the SSD's order it then counts the step the new command acts in twice at a tick,
+    /// the safe side.
     pub unseen: Option<Unseen>,
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
@@ -534,8 +537,9 @@ pub struct PcInput<'a> {
 
 /// The vehicle's step that runs while a command is sized and whose applied effort is not known yet,
 /// for a vehicle that holds its commands over several steps. In the SSD's stepping order that step is
-/// the one the new command acts in (its draw is in the command's own reserve); in a Jacobi master it is
-/// one step earlier, and the vehicle draws there either the power of the command in effect (held since
+/// the one the new command acts in at a tick (its draw is already in the command's own reserve, so
+/// counting it again is conservative) and the held command's next step between ticks; in a Jacobi
+/// master it is one step earlier, and the vehicle draws there either the power of the command in effect (held since
 /// its tick: `p_held`, the power of the last applied effort with its command) or, when a tick falls at
 /// that step, the power of the command sent at the previous step (`v_prev`, `chi_prev`). Without this,
 /// a command read at the next tick was sized with the draw of an unread command in that step's place:
@@ -594,7 +598,7 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     };
     // The energy already out: the larger of the predicted and the applied count (the vehicle's applied
     // effort with the commands sent, known up to k - 1), so a model error costs one step, not the sum.
-    // A held command's unseen step (a Jacobi master) draws one of two known powers; the larger counts.
+    // A held command's unseen step draws one of two known powers; the larger counts.
     let e_unseen = unseen.map_or(0.0, |u| {
         let p = u.p_held.max(pess(u.v_prev, u.chi_prev));
         if p.is_finite() { dt * p.max(0.0) } else { 0.0 }
@@ -986,9 +990,13 @@ mod tests {
         // command's power (here 8 W) or the previous command's, whichever is larger: with it counted,
         // that step and the new command's hold together fit what is available.
         let m = model(12.0, 5.5);
-        let s = PcSettings::default();
         let credit = 0.2;
-        for (p_held, v_prev) in [(8.0, 20.0), (0.0, 20.7)] {
+        let cases = [(8.0, 20.0), (0.0, 20.7), (8.0, 20.7)];
+        for (path, (p_held, v_prev)) in BOTH_PATHS
+            .iter()
+            .flat_map(|&p| cases.iter().map(move |&c| (p, c)))
+        {
+            let s = on_path(path);
             let unseen = Unseen {
                 p_held,
                 v_prev,
@@ -1018,9 +1026,12 @@ mod tests {
                 },
             );
             let held = 0.02 * m.long(o.v) * (o.v - 20.0);
+            // One step of the larger power (not the sum, not over the hold), and the rest of the
+            // credit goes to the new command's hold.
+            assert!(o.active && !o.incomplete, "{path:?} {p_held}");
             assert!(
-                o.active && draw + held <= credit + 1e-12,
-                "{p_held}: {draw} + {held}"
+                (draw + held - credit).abs() < 1e-9,
+                "{path:?} {p_held}: {draw} + {held} != {credit}"
             );
             // Without it the hold alone is sized against the whole credit and overdraws with the draw.
             let mut b = Accounts {

@@ -1077,7 +1077,7 @@ fn passivity_holds_with_a_slower_autopilot() {
 /// R8 with a slower autopilot in a Jacobi master (libcosim, FMPy): as above, with the unseen step of
 /// a held command counted as spent (`PcInput::unseen`).
 #[test]
-#[ignore = "not met: dt_autopilot 0.03 s in Jacobi, still air, 0.5 s: aircraft margin -0.0017 J (0 J at 0.1 and 0.9 s, and at 0.02 s; -0.146 J before the unseen step was counted, -0.87 J before the reserve). At 31.12 s a command read at a tick with no credit left was predicted at -0.038 N from the one-step-stale effort model and applied 0.029 N, near a kink of the clamped line, and stayed in effect for three steps; in light turbulence down to -0.0057 J (0.7 s, seed 2)"]
+#[ignore = "not met: dt_autopilot 0.03 s in Jacobi, still air, 0.5 s: aircraft margin -0.0017 J (0 J at 0.1 and 0.9 s, and at 0.02 s; -0.146 J before the unseen step was counted). At 31.12 s a command read at a tick with no credit left was predicted at -0.038 N from the one-step-stale effort model and applied 0.029 N, near a kink of the clamped line, and stayed in effect for three steps; in light turbulence down to -0.0057 J (0.7 s, seed 2)"]
 fn passivity_holds_with_a_slower_autopilot_in_a_jacobi_master() {
     let cases = [
         (Algorithm::Jacobi, 0.02, 0.01),
