@@ -1024,3 +1024,54 @@ fn the_initial_storage_uses_the_effort_of_the_port() {
         "2-D port: the full effort vector",
     );
 }
+
+/// A vehicle that holds its commands for two steps (`t_cmd_hold` = 2 ΔT): the PC reserves the new
+/// command's energy over both, and counts the step the vehicle takes meanwhile as spent, with the
+/// larger of the held command's power (its applied effort with the echoed command, 400 N x 1 m/s)
+/// and the previous command's: the command it sends is the one whose two steps use exactly the credit
+/// left after that.
+#[test]
+fn a_held_commands_unseen_step_is_counted_before_the_new_command_is_sized() {
+    // (applied effort, credit): the previous command's power is the larger, then the held one's.
+    for (f_applied, e_in) in [(400.0f64, 40.0), (3000.0, 80.0)] {
+        let mut i = instance(1, 0, &[("pc_safety", 0.0)]);
+        assert_eq!(i.set("t_cmd_hold", 2.0 * DT), Status::Ok);
+        ground_ahead(&mut i);
+        // Little credit at the first step (a first command of a known power), more at the second.
+        assert_eq!(i.set("e_in_r", 9.0), Status::Ok);
+        assert_eq!(i.do_step(1.0, DT), Status::Ok);
+        assert_eq!(i.set("e_in_r", e_in), Status::Ok);
+        let (spent_sent, u1) = (i.get("E_out_sent"), i.get("V_k_des"));
+        // The vehicle applied f_applied with a command of its own, 21 m/s along the runway, and
+        // holds it.
+        let p_held = f_applied * (21.0 - 20.0);
+        for (n, v) in [
+            ("f_applied", f_applied),
+            ("v_applied", 21.0),
+            ("chi_applied", 0.0),
+        ] {
+            assert_eq!(i.set(n, v), Status::Ok);
+        }
+        assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+        let credit = e_in + i.get("E0");
+        // The model from the echo: 400 N at 21 m/s, 300 N/(m/s); the previous command's power under
+        // it.
+        let p_prev = (400.0 + 300.0 * (u1 - 21.0)) * (u1 - 20.0);
+        let unseen = DT * p_held.max(p_prev);
+        let spent = spent_sent.max(DT * p_held + unseen);
+        assert!(
+            unseen > 1.0 && spent - spent_sent.max(DT * p_held) > 1.0 && credit > spent + 1.0,
+            "{f_applied} N: the unseen step decides: {unseen} J, spent {spent} J, credit {credit} J"
+        );
+        assert!(i.get_bool("pc_active"));
+        let (v, f) = (i.get("V_k_des"), i.get("f_pred"));
+        close(
+            2.0 * DT * f * (v - 20.0),
+            credit - spent,
+            1e-9,
+            &format!(
+                "{f_applied} N, p_held {p_held} W, p_prev {p_prev} W: the new command's two steps"
+            ),
+        );
+    }
+}
