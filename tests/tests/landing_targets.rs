@@ -890,6 +890,34 @@ fn carried_for_10_s(algorithm: Algorithm) {
     assert!(n >= 990, "10 s after the touchdown: {n} rows");
 }
 
+/// The true margin of `tdpa_{side}` (J), recomputed from a run's records: credit (received E_in of the
+/// step before, plus E0) minus the sum of dt max(f_applied . (u - v_land e_x), 0), with the effort the
+/// TDPA sent at row k (the one the vehicle applied in its step ending at row k - 1) and the command `u`
+/// in effect for it, the row `lag` steps back of `(v, chi)`. Returns the smallest margin and the
+/// largest difference from the FMU's own `margin`.
+fn recomputed_margin(s: &Series, side: &str, (v, chi): (&[f64], &[f64]), lag: usize) -> (f64, f64) {
+    let c = |n: &str| col(s, &format!("tdpa_{side}.{n}"));
+    let (fx, fy, e_in, e0, v_land, fmu_margin) = (
+        c("fx_sent"),
+        c("fy_sent"),
+        c("E_in"),
+        c("E0"),
+        c("v_land"),
+        c("margin"),
+    );
+    let (mut out, mut min, mut off) = (0.0, f64::INFINITY, 0.0f64);
+    for k in 2..s.len() {
+        let dt = s.times[k] - s.times[k - 1];
+        let (vk, ck) = (v[k - lag], chi[k - lag]);
+        let p = fx[k] * (vk * ck.cos() - v_land[k]) + fy[k] * vk * ck.sin();
+        out += dt * p.max(0.0);
+        let m = e_in[k - 1] + e0[k] - out;
+        min = f64::min(min, m);
+        off = off.max((m - fmu_margin[k]).abs());
+    }
+    (min, off)
+}
+
 /// R8 in a Jacobi master (libcosim, FMPy): the margin on the applied quantities stays >= -eps in the
 /// still-air landing at 0.1, 0.5 and 0.9 s. In Jacobi the vehicle applies the TDPA's command of step k
 /// in step k + 1, and the TDPA receives that applied effort in step k + 2, so the margin is recomputed
@@ -933,27 +961,12 @@ fn passivity_holds_in_a_jacobi_master() {
         sim.run().expect("run");
         let s = sim.take_series();
         for side in ["a", "g"] {
-            let c = |v: &str| col(&s, &format!("tdpa_{side}.{v}"));
-            let (fx, fy, v, chi, e_in, e0, v_land) = (
-                c("fx_sent"),
-                c("fy_sent"),
-                c("V_k_des"),
-                c("chi_des"),
-                c("E_in"),
-                c("E0"),
-                c("v_land"),
+            // The TDPA's own command of two steps before (Jacobi), not the vehicle's echo.
+            let cmd = (
+                col(&s, &format!("tdpa_{side}.V_k_des")),
+                col(&s, &format!("tdpa_{side}.chi_des")),
             );
-            let fmu_margin = c("margin");
-            let (mut out, mut min, mut off) = (0.0, f64::INFINITY, 0.0f64);
-            for k in 2..s.len() {
-                let dt = s.times[k] - s.times[k - 1];
-                let p = fx[k] * (v[k - 2] * chi[k - 2].cos() - v_land[k])
-                    + fy[k] * v[k - 2] * chi[k - 2].sin();
-                out += dt * p.max(0.0);
-                let m = e_in[k - 1] + e0[k] - out;
-                min = f64::min(min, m);
-                off = off.max((m - fmu_margin[k]).abs());
-            }
+            let (min, off) = recomputed_margin(&s, side, cmd, 2);
             // The FMU's own margin pairs them the same way (the echo): not only the recomputation.
             assert!(
                 off < 1e-6,
@@ -971,11 +984,11 @@ fn passivity_holds_in_a_jacobi_master() {
     }
 }
 
-/// The true aircraft and ground margins (smallest, J) of still-air landings at 0.1, 0.5 and 0.9 s for
+/// The true aircraft and ground margins of still-air landings at 0.1, 0.5 and 0.9 s for
 /// each (master, `dt_autopilot`, communication step), recomputed from the recorded efforts with the
 /// command each vehicle reports it applied (`V_k_des_applied`, `chi_des_applied`); the FMU's `margin`
-/// must equal the recomputation and every run must land.
-fn slower_autopilot_margins(cases: &[(Algorithm, f64, f64)]) -> Vec<(String, &'static str, f64)> {
+/// must equal the recomputation, every run must land, and every margin must stay >= -eps (R8).
+fn assert_passive_with_a_slower_autopilot(cases: &[(Algorithm, f64, f64)]) {
     let sys = system();
     let mut worst = Vec::new();
     for &(algorithm, dt_ap, h) in cases {
@@ -1018,26 +1031,12 @@ fn slower_autopilot_margins(cases: &[(Algorithm, f64, f64)]) -> Vec<(String, &'s
                 "{case}: no landing"
             );
             for (side, inst) in [("a", "aircraft"), ("g", "ugv")] {
-                let c = |v: &str| col(&s, &format!("tdpa_{side}.{v}"));
-                let (fx, fy, e_in, e0, v_land) =
-                    (c("fx_sent"), c("fy_sent"), c("E_in"), c("E0"), c("v_land"));
-                let (v, chi) = (
+                // The command the vehicle echoed in the step whose effort arrives.
+                let cmd = (
                     col(&s, &format!("{inst}.V_k_des_applied")),
                     col(&s, &format!("{inst}.chi_des_applied")),
                 );
-                let fmu_margin = c("margin");
-                let (mut out, mut min, mut off) = (0.0, f64::INFINITY, 0.0f64);
-                // The effort the TDPA sends at row k is the one the vehicle applied in its step
-                // that ended at row k - 1, with the command it echoed there.
-                for k in 2..s.len() {
-                    let dt = s.times[k] - s.times[k - 1];
-                    let p = fx[k] * (v[k - 1] * chi[k - 1].cos() - v_land[k])
-                        + fy[k] * v[k - 1] * chi[k - 1].sin();
-                    out += dt * p.max(0.0);
-                    let m = e_in[k - 1] + e0[k] - out;
-                    min = f64::min(min, m);
-                    off = off.max((m - fmu_margin[k]).abs());
-                }
+                let (min, off) = recomputed_margin(&s, side, cmd, 1);
                 assert!(
                     off < 1e-6,
                     "{case}, tdpa_{side}: margin differs from the recomputation by {off} J"
@@ -1047,7 +1046,12 @@ fn slower_autopilot_margins(cases: &[(Algorithm, f64, f64)]) -> Vec<(String, &'s
         }
     }
     eprintln!("{worst:?}");
-    worst
+    for (case, side, m) in &worst {
+        assert!(
+            m >= &-MARGIN_TOL,
+            "R8 {case}, tdpa_{side}: {m} J\n{worst:?}"
+        );
+    }
 }
 
 /// R8 with a slower autopilot: `dt_autopilot` of two and three communication steps, and the default
@@ -1065,13 +1069,7 @@ fn passivity_holds_with_a_slower_autopilot() {
         (Algorithm::GaussSeidel, 0.03, 0.01),
         (Algorithm::GaussSeidel, 0.005, 0.0025),
     ];
-    let worst = slower_autopilot_margins(&cases);
-    for (case, side, m) in &worst {
-        assert!(
-            m >= &-MARGIN_TOL,
-            "R8 {case}, tdpa_{side}: {m} J\n{worst:?}"
-        );
-    }
+    assert_passive_with_a_slower_autopilot(&cases);
 }
 
 /// R8 with a slower autopilot in a Jacobi master (libcosim, FMPy): as above, with the unseen step of
@@ -1083,11 +1081,5 @@ fn passivity_holds_with_a_slower_autopilot_in_a_jacobi_master() {
         (Algorithm::Jacobi, 0.02, 0.01),
         (Algorithm::Jacobi, 0.03, 0.01),
     ];
-    let worst = slower_autopilot_margins(&cases);
-    for (case, side, m) in &worst {
-        assert!(
-            m >= &-MARGIN_TOL,
-            "R8 {case}, tdpa_{side}: {m} J\n{worst:?}"
-        );
-    }
+    assert_passive_with_a_slower_autopilot(&cases);
 }
