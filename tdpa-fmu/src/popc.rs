@@ -679,6 +679,14 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
 mod tests {
     use super::*;
 
+    /// Accounts with `e` J of received input energy and nothing spent.
+    fn credited(e: f64) -> Accounts {
+        Accounts {
+            e_in_r: e,
+            ..Default::default()
+        }
+    }
+
     fn model(f: f64, b: f64) -> EffortModel {
         EffortModel {
             f,
@@ -778,10 +786,7 @@ mod tests {
                 f_max,
                 ..model(12.0, 5.5)
             };
-            let mut a = Accounts {
-                e_in_r: 0.2,
-                ..Default::default()
-            };
+            let mut a = credited(0.2);
             let o = pc_step(&mut a, &input(&m, 25.0, &s));
             let label = format!("{path:?}, {label}");
             assert!(o.active && !o.incomplete, "{label}: {o:?}");
@@ -813,10 +818,7 @@ mod tests {
         // [λ f̂ v̂ - λ (1 - λ) f̂^2 / b] = W_prev.
         let s = on_path(path);
         let m = model(12.0, 5.5);
-        let mut a = Accounts {
-            e_in_r: 0.2,
-            ..Default::default()
-        };
+        let mut a = credited(0.2);
         let o = pc_step(&mut a, &input(&m, 25.0, &s));
         let (fh, vh, b, dt, w) = (39.5f64, 5.0f64, 5.5f64, 0.01f64, 0.2f64);
         // dt f̂²/b λ² + dt (f̂ v̂ - f̂²/b) λ - w = 0
@@ -886,19 +888,13 @@ mod tests {
             ..Default::default()
         };
         let m = model(12.0, 5.5);
-        let mut a = Accounts {
-            e_in_r: 0.2,
-            ..Default::default()
-        };
+        let mut a = credited(0.2);
         let o = pc_step(&mut a, &input(&m, 25.0, &s));
         assert!(o.active && !o.incomplete);
         let applied = 1.2 * m.long(o.v) * (o.v - 20.0);
         assert!(0.01 * applied <= 0.2 + 1e-12, "{}", 0.01 * applied);
         // Without it the same error overdraws.
-        let mut b = Accounts {
-            e_in_r: 0.2,
-            ..Default::default()
-        };
+        let mut b = credited(0.2);
         let o = pc_step(&mut b, &input(&m, 25.0, &PcSettings::default()));
         assert!(0.01 * 1.2 * m.long(o.v) * (o.v - 20.0) > 0.2);
     }
@@ -911,10 +907,7 @@ mod tests {
         let m = model(12.0, 5.5);
         for path in BOTH_PATHS {
             let s = on_path(path);
-            let mut a = Accounts {
-                e_in_r: 0.2,
-                ..Default::default()
-            };
+            let mut a = credited(0.2);
             let o = pc_step(
                 &mut a,
                 &PcInput {
@@ -924,17 +917,11 @@ mod tests {
             );
             let held = 0.02 * m.long(o.v) * (o.v - 20.0);
             assert!(o.active && held <= 0.2 + 1e-12, "{path:?}: {held}");
-            let mut b = Accounts {
-                e_in_r: 0.2,
-                ..Default::default()
-            };
+            let mut b = credited(0.2);
             let o = pc_step(&mut b, &input(&m, 25.0, &s));
             assert!(0.02 * m.long(o.v) * (o.v - 20.0) > 0.2 + 1e-6, "{path:?}");
             // A hold shorter than the step is one step.
-            let mut c = Accounts {
-                e_in_r: 0.2,
-                ..Default::default()
-            };
+            let mut c = credited(0.2);
             let short = pc_step(
                 &mut c,
                 &PcInput {
@@ -963,14 +950,10 @@ mod tests {
                 s.safety,
             );
             let credit = 1.5 * 0.01 * p;
-            let fresh = || Accounts {
-                e_in_r: credit,
-                ..Default::default()
-            };
-            let one = pc_step(&mut fresh(), &input(&m, 21.0, &s));
+            let one = pc_step(&mut credited(credit), &input(&m, 21.0, &s));
             assert!(!one.active && one.v == 21.0, "{path:?}");
             let two = pc_step(
-                &mut fresh(),
+                &mut credited(credit),
                 &PcInput {
                     dt_hold: 0.02,
                     ..input(&m, 21.0, &s)
@@ -1013,10 +996,7 @@ mod tests {
                     s.safety,
                 ));
             assert!(draw > 0.05, "{draw}");
-            let mut a = Accounts {
-                e_in_r: credit,
-                ..Default::default()
-            };
+            let mut a = credited(credit);
             let o = pc_step(
                 &mut a,
                 &PcInput {
@@ -1034,10 +1014,7 @@ mod tests {
                 "{path:?} {p_held}: {draw} + {held} != {credit}"
             );
             // Without it the hold alone is sized against the whole credit and overdraws with the draw.
-            let mut b = Accounts {
-                e_in_r: credit,
-                ..Default::default()
-            };
+            let mut b = credited(credit);
             let o = pc_step(
                 &mut b,
                 &PcInput {
@@ -1056,10 +1033,7 @@ mod tests {
         let s = PcSettings::default();
         let m = model(12.0, 5.5);
         let applied = |o: &PcOut| 0.01 * (m.long(o.v) + 3.0) * (o.v - 20.0);
-        let mut a = Accounts {
-            e_in_r: 0.2,
-            ..Default::default()
-        };
+        let mut a = credited(0.2);
         let o = pc_step(
             &mut a,
             &PcInput {
@@ -1068,10 +1042,7 @@ mod tests {
             },
         );
         assert!(o.active && applied(&o) <= 0.2 + 1e-12, "{}", applied(&o));
-        let mut b = Accounts {
-            e_in_r: 0.2,
-            ..Default::default()
-        };
+        let mut b = credited(0.2);
         let o = pc_step(&mut b, &input(&m, 25.0, &s));
         assert!(applied(&o) > 0.2);
     }
@@ -1124,10 +1095,7 @@ mod tests {
         // Limit active: constant effort 30 N, flow scaling gives β = -W/(ΔT f²) exactly.
         let s = on_path(path);
         let m = model(30.0, 0.0);
-        let mut a = Accounts {
-            e_in_r: 0.5,
-            ..Default::default()
-        };
+        let mut a = credited(0.5);
         let o = pc_step(&mut a, &input(&m, 24.0, &s));
         // P̂ = 30 * 4 = 120 W, ΔT P̂ = 1.2 J, W = 0.5 - 1.2 = -0.7 J.
         assert!((o.w + 0.7).abs() < 1e-12);
@@ -1177,10 +1145,7 @@ mod tests {
             chi_held: 0.05,
             chi_act: 0.02,
         };
-        let mut a = Accounts {
-            e_in_r: 0.05,
-            ..Default::default()
-        };
+        let mut a = credited(0.05);
         let inp = PcInput {
             kind: PortKind::Vector,
             model: &m,
