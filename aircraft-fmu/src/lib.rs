@@ -846,7 +846,7 @@ impl Model for Aircraft {
             self.act_held.surfaces.de = servo::held(start, self.servo_de, tau > 0.0 || rate > 0.0);
             self.t_cmd_held = law.tecs.t_cmd;
             self.f_lat_held = law.lat.f_lat_cmd;
-            self.cmd_held = (self.u.v_k_des, self.u.chi_des);
+            self.cmd_held = cmd_in;
             self.va_h_held = (law.meas.v_a, law.meas.h);
             self.ap_phase = 0.0;
             self.ap_period = period;

@@ -27,8 +27,10 @@
 //!
 //! Along the path it takes the point nearest û whose pessimistic power
 //! P + sigma (|P| + |f(u) - f(u_held)| |v|) + e |v| (see [`power_pessimistic`], [`PcSettings::safety`],
-//! [`PcInput::f_err`]) satisfies ΔT max(P, 0) <= max(W_avail, 0),
-//! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied)(k - 1): a scan from û brackets the crossing, a safeguarded
+//! [`PcInput::f_err`]) satisfies ΔT_hold max(P, 0) <= max(W_avail, 0),
+//! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied + E_unseen)(k - 1), with ΔT_hold the
+//! vehicle's command hold ([`PcInput::dt_hold`], ΔT when it reads every command) and E_unseen the
+//! unseen step of a held command ([`Unseen`], 0 then): a scan from û brackets the crossing, a safeguarded
 //! regula falsi refines it keeping P(lo) <= target, so the inequality holds as evaluated in floating
 //! point. No cap is applied to the correction; the only steps where the target can be missed are those
 //! where even the path's end has a positive pessimistic power (on the admittance path: rounding, or the
@@ -539,9 +541,10 @@ pub struct PcInput<'a> {
 /// for a vehicle that holds its commands over several steps. In the SSD's stepping order that step is
 /// the one the new command acts in at a tick (its draw is already in the command's own reserve, so
 /// counting it again is conservative) and the held command's next step between ticks; in a Jacobi
-/// master it is one step earlier, and the vehicle draws there either the power of the command in effect (held since
-/// its tick: `p_held`, the power of the last applied effort with its command) or, when a tick falls at
-/// that step, the power of the command sent at the previous step (`v_prev`, `chi_prev`). Without this,
+/// master it is one step earlier, and the vehicle draws there either the power of the command in
+/// effect (held since its tick: `p_held`, the power of the last applied effort with its command) or,
+/// when a tick falls at that step, the power of the command sent at the previous step (`v_prev`,
+/// `chi_prev`). Without this,
 /// a command read at the next tick was sized with the draw of an unread command in that step's place:
 /// measured -0.146 J in a Jacobi master at `dt_autopilot` = 0.03 s, 0.5 s.
 #[derive(Debug, Clone, Copy, PartialEq)]
