@@ -50,6 +50,7 @@ fn run(kind: PortKind, f_min: f64, enabled: bool, sigma: f64) -> (f64, usize) {
             dt: DT,
             dt_hold: DT,
             unseen: None,
+            model_prev: None,
             enabled,
             settings: &settings,
             f_err: if sigma > 0.0 { 2.0 } else { 0.0 },

@@ -273,6 +273,10 @@ pub struct State {
     /// Measured effort-model error: the largest |applied - predicted| effort of the recent commands,
     /// fading with [`F_ERR_MEMORY`], N.
     pub f_err: f64,
+    /// The effort model the PC used at the previous step (its change is extrapolated over a vehicle's
+    /// command hold, [`PcInput::model_prev`]).
+    #[serde(default)]
+    pub model_prev: Option<EffortModel>,
     pub landing: LandingSm,
     pub model_err: EffortError,
     pub sensor: SensorError,
@@ -822,6 +826,7 @@ impl Model for Tdpa {
                 chi_prev,
             }
         });
+        let model_prev = self.s.model_prev.replace(model);
         let out = pc_step(
             &mut self.s.acc,
             &PcInput {
@@ -833,6 +838,7 @@ impl Model for Tdpa {
                 dt,
                 dt_hold,
                 unseen,
+                model_prev: model_prev.as_ref().filter(|_| dt_hold > dt),
                 enabled: self.u.tdpa_on,
                 settings: &settings,
                 f_err: e_err,

@@ -26,8 +26,9 @@
 //! zero flow, v = λ v̂: with a constant effort that is eq. 16 literally, β = -W/(ΔT f^2).
 //!
 //! Along the path it takes the point nearest û whose pessimistic power
-//! P + sigma (|P| + |f(u) - f(u_held)| |v|) + e |v| (see [`power_pessimistic`], [`PcSettings::safety`],
-//! [`PcInput::f_err`]) satisfies ΔT_hold max(P, 0) <= max(W_avail, 0),
+//! P + sigma (|P| + |f(u) - f(u_held)| |v|) + (e + d(u)) |v| (see [`power_pessimistic`],
+//! [`PcSettings::safety`], [`PcInput::f_err`]; d the model's drift over a command hold,
+//! [`PcInput::model_prev`], 0 when the vehicle reads every command) satisfies ΔT_hold max(P, 0) <= max(W_avail, 0),
 //! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied + E_unseen)(k - 1), with ΔT_hold the
 //! vehicle's command hold ([`PcInput::dt_hold`], ΔT when it reads every command) and E_unseen the
 //! unseen step of a held command ([`Unseen`], 0 then): a scan from û brackets the crossing, a safeguarded
@@ -527,6 +528,17 @@ pub struct PcInput<'a> {
     /// apart): in the SSD's order it then counts the step the new command acts in twice at a tick,
     /// the safe side.
     pub unseen: Option<Unseen>,
+    /// With a vehicle that holds its commands (`dt_hold` > `dt`): the effort model of the previous
+    /// step. The vehicle computes a held command's effort once, at the tick that reads it, from its
+    /// state then, up to `dt_hold` after the model the command is sized with (in a Jacobi master the
+    /// model is a step older). Over that time the effort at a fixed command moves with the state (on
+    /// the aircraft, TECS's thrust at a fixed speed command while the airspeed changes), by more than
+    /// the one-step error `f_err` measures where the command sits near a kink of the clamped line that
+    /// the line's drift moves across it. The PC extrapolates the model's change over the last step to
+    /// the hold, adding (`dt_hold`/`dt`) [`EffortModel::drift_from`] |y| to the pessimistic power.
+    /// `None` when the vehicle reads every command (the one-step error covers its one step of drift)
+    /// or at the first step.
+    pub model_prev: Option<&'a EffortModel>,
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
     pub settings: &'a PcSettings,
@@ -567,12 +579,19 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         dt,
         dt_hold,
         unseen,
+        model_prev,
         enabled,
         settings,
         f_err,
     } = *inp;
     // Never less than one step: the command is in effect for at least the next one.
     let dt_hold = dt_hold.max(dt);
+    let drift = |v: f64, c: f64| {
+        model_prev.map_or(0.0, |prev| {
+            let d = dt_hold / dt * model.drift_from(prev, kind, v, c);
+            if d.is_finite() { d } else { 0.0 }
+        })
+    };
     let p_hat = power_out(kind, model, v_hat, chi_hat, v_land);
     let e_pc_prev = acc.e_pc();
     acc.e_out += dt * p_hat.max(0.0);
@@ -597,7 +616,7 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     let pess = |v: f64, c: f64| {
         let fl = flow_out(kind, v, c, v_land);
         power_pessimistic(kind, model, f_h, v, c, v_land, settings.safety)
-            + f_err * fl[0].hypot(fl[1])
+            + (f_err + drift(v, c)) * fl[0].hypot(fl[1])
     };
     // The energy already out: the larger of the predicted and the applied count (the vehicle's applied
     // effort with the commands sent, known up to k - 1), so a model error costs one step, not the sum.
@@ -714,6 +733,7 @@ mod tests {
             dt: 0.01,
             dt_hold: 0.01,
             unseen: None,
+            model_prev: None,
             enabled: true,
             settings: s,
             f_err: 0.0,
@@ -971,6 +991,44 @@ mod tests {
     }
 
     #[test]
+    fn a_held_commands_effort_drift_is_extrapolated_over_the_hold() {
+        // TECS's thrust at a fixed speed command rises by 0.067 N per step while the airspeed falls;
+        // below the kink at 20.45 m/s the effort sits at its lower bound, -0.05 N. A command read at
+        // a tick three steps after the model it was sized with acts with the line moved by 0.2 N.
+        let rate = 0.067;
+        let line = |f: f64| EffortModel {
+            f_min: -0.05,
+            ..model(f, 1.0)
+        };
+        let (prev, now) = (line(-0.5 - rate), line(-0.5));
+        let later = line(-0.5 + 3.0 * rate);
+        let credit = 0.001;
+        for path in BOTH_PATHS {
+            let s = on_path(path);
+            let held = |mp: Option<&EffortModel>| {
+                let mut a = credited(credit);
+                let o = pc_step(
+                    &mut a,
+                    &PcInput {
+                        dt_hold: 0.03,
+                        model_prev: mp,
+                        ..input(&now, 20.44, &s)
+                    },
+                );
+                (o.v, 0.03 * later.long(o.v) * (o.v - 20.0))
+            };
+            // With the drift extrapolated the hold fits, and the command still moves off v_land.
+            let (v, draw) = held(Some(&prev));
+            assert!(draw <= credit + 1e-12, "{path:?}: {draw} J at {v} m/s");
+            assert!(v > 20.1 && v < 20.44, "{path:?}: {v}");
+            // Without it the command the model puts on the clamped side is sent as it is, and overdraws.
+            let (v, draw) = held(None);
+            assert_eq!(v, 20.44);
+            assert!(draw > credit + 5e-4, "{path:?}: {draw}");
+        }
+    }
+
+    #[test]
     fn the_unseen_step_of_a_held_command_is_counted_as_spent() {
         // In a Jacobi master the vehicle's step that runs while the command is sized draws the held
         // command's power (here 8 W) or the previous command's, whichever is larger: with it counted,
@@ -1005,6 +1063,7 @@ mod tests {
                 &PcInput {
                     dt_hold: 0.02,
                     unseen: Some(unseen),
+                    model_prev: None,
                     ..input(&m, 25.0, &s)
                 },
             );
@@ -1158,6 +1217,7 @@ mod tests {
             dt: 0.01,
             dt_hold: 0.01,
             unseen: None,
+            model_prev: None,
             enabled: true,
             settings: &s,
             f_err: 0.0,

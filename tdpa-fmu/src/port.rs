@@ -137,6 +137,30 @@ impl EffortModel {
     pub fn zero_effort_course(&self, slope_min: f64) -> Option<f64> {
         (self.df_lat_dchi > slope_min).then(|| self.chi_held - self.f_lat / self.df_lat_dchi)
     }
+
+    /// Bound on how far the effort through the port of `kind` at the fixed command (v, chi) moved from
+    /// model `prev` (one step earlier) to this one, N. The clamp is 1-Lipschitz in its argument and
+    /// in each bound, |clamp(a, lo, hi) - clamp(a', lo', hi')| <= max(|a - a'|, |lo - lo'|, |hi - hi'|),
+    /// so the unclamped line's change and the bounds' changes bound the clamped effort's change
+    /// wherever the command lies, a kink that moves across it included (the effort at a command on the
+    /// clamped side just short of the kink changes by the bound's small change, then jumps with the
+    /// line's once the kink has passed). The 2-D port adds the rotation of the effort vector with the
+    /// actual course, |f| |chi_act - chi_act,prev|.
+    pub fn drift_from(&self, prev: &EffortModel, kind: PortKind, v: f64, chi: f64) -> f64 {
+        let line = |m: &EffortModel| m.f + m.df_dv * (v - m.v_held);
+        let dl = (line(self) - line(prev))
+            .abs()
+            .max((self.f_min - prev.f_min).abs())
+            .max((self.f_max - prev.f_max).abs());
+        match kind {
+            PortKind::Scalar => dl,
+            PortKind::Vector => {
+                let dn = (self.lat(chi) - prev.lat(chi)).abs();
+                let turn = wrap_pi(self.chi_act - prev.chi_act).abs();
+                dl.hypot(dn) + self.long(v).hypot(self.lat(chi)) * turn
+            }
+        }
+    }
 }
 
 /// Effort of a command as it crosses the channel: scalar value, lateral value and runway-axis vector.
@@ -317,6 +341,68 @@ mod tests {
             ),
             0.0
         );
+    }
+
+    #[test]
+    fn the_drift_bound_covers_every_command_and_a_moving_kink() {
+        // Random pairs of models a step apart (line, bounds, lateral line and course all moved): the
+        // effort through either port at any command moves by at most the bound.
+        let mut rng = fmi2_export::rng::Rng::new(7);
+        let mut u = |a: f64, b: f64| a + (b - a) * rng.uniform();
+        for _ in 0..2000 {
+            let f_min = u(-5.0, 0.0);
+            let prev = EffortModel {
+                f: u(-10.0, 10.0),
+                f_min,
+                f_max: f_min + u(0.0, 10.0),
+                df_dv: u(0.0, 20.0),
+                v_held: u(18.0, 25.0),
+                f_lat: u(-50.0, 50.0),
+                df_lat_dchi: u(0.0, 500.0),
+                chi_held: u(-0.3, 0.3),
+                chi_act: u(-0.3, 0.3),
+            };
+            let f_min = prev.f_min + u(-0.2, 0.2);
+            let now = EffortModel {
+                f: prev.f + u(-0.5, 0.5),
+                f_min,
+                f_max: (prev.f_max + u(-0.2, 0.2)).max(f_min),
+                df_dv: prev.df_dv * u(0.9, 1.1),
+                v_held: prev.v_held + u(-0.5, 0.5),
+                f_lat: prev.f_lat + u(-2.0, 2.0),
+                df_lat_dchi: prev.df_lat_dchi * u(0.9, 1.1),
+                chi_held: prev.chi_held + u(-0.02, 0.02),
+                chi_act: prev.chi_act + u(-0.02, 0.02),
+            };
+            let (v, chi) = (u(15.0, 28.0), u(-0.5, 0.5));
+            for kind in [PortKind::Scalar, PortKind::Vector] {
+                let a = now.port_vector(kind, v, chi);
+                let b = prev.port_vector(kind, v, chi);
+                let moved = match kind {
+                    // The scalar port's power is the longitudinal effort times V - v_land.
+                    PortKind::Scalar => (now.long(v) - prev.long(v)).abs(),
+                    PortKind::Vector => (a[0] - b[0]).hypot(a[1] - b[1]),
+                };
+                let bound = now.drift_from(&prev, kind, v, chi);
+                assert!(
+                    moved <= bound * (1.0 + 1e-12) + 1e-12,
+                    "{kind:?}: {moved} > {bound}"
+                );
+            }
+        }
+        // A kink moving across the command: on the clamped side the effort moved by the bound's
+        // 0.001 N only, but the bound is the line's 0.067 N.
+        let line = |f: f64, f_min: f64| EffortModel {
+            f,
+            f_min,
+            f_max: f64::INFINITY,
+            df_dv: 1.0,
+            v_held: 20.0,
+            ..Default::default()
+        };
+        let (prev, now) = (line(-0.567, -0.049), line(-0.5, -0.05));
+        assert!((now.long(20.4) - prev.long(20.4)).abs() < 0.0011);
+        assert!((now.drift_from(&prev, PortKind::Scalar, 20.4, 0.0) - 0.067).abs() < 1e-12);
     }
 
     #[test]

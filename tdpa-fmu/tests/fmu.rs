@@ -1037,21 +1037,19 @@ fn a_held_commands_unseen_step_is_counted_before_the_new_command_is_sized() {
         let mut i = instance(1, 0, &[("pc_safety", 0.0)]);
         assert_eq!(i.set("t_cmd_hold", 2.0 * DT), Status::Ok);
         ground_ahead(&mut i);
+        // The vehicle holds a command of its own, 21 m/s along the runway, from the start: both steps'
+        // models are then the same line, so that no drift over the hold is extrapolated here.
+        for (n, v) in [("v_applied", 21.0), ("chi_applied", 0.0)] {
+            assert_eq!(i.set(n, v), Status::Ok);
+        }
         // Little credit at the first step (a first command of a known power), more at the second.
         assert_eq!(i.set("e_in_r", 9.0), Status::Ok);
         assert_eq!(i.do_step(1.0, DT), Status::Ok);
         assert_eq!(i.set("e_in_r", e_in), Status::Ok);
         let (spent_sent, u1) = (i.get("E_out_sent"), i.get("V_k_des"));
-        // The vehicle applied f_applied with a command of its own, 21 m/s along the runway, and
-        // holds it.
+        // The vehicle applied f_applied with that command, and holds it.
         let p_held = f_applied * (21.0 - 20.0);
-        for (n, v) in [
-            ("f_applied", f_applied),
-            ("v_applied", 21.0),
-            ("chi_applied", 0.0),
-        ] {
-            assert_eq!(i.set(n, v), Status::Ok);
-        }
+        assert_eq!(i.set("f_applied", f_applied), Status::Ok);
         assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
         let credit = e_in + i.get("E0");
         // The model from the echo: 400 N at 21 m/s, 300 N/(m/s); the previous command's power under

@@ -1073,9 +1073,12 @@ fn passivity_holds_with_a_slower_autopilot() {
 }
 
 /// R8 with a slower autopilot in a Jacobi master (libcosim, FMPy): as above, with the unseen step of
-/// a held command counted as spent (`PcInput::unseen`).
+/// a held command counted as spent (`PcInput::unseen`) and the effort model's drift extrapolated over
+/// the hold (`PcInput::model_prev`). Before the drift term: -0.0017 J at 0.03 s, 0.5 s (a command
+/// read at a tick with no credit left was predicted at -0.038 N from the one-step-stale model, near a
+/// kink of the clamped line that TECS's thrust line moved across at 0.067 N per step, and applied
+/// 0.029 N for three steps); before the unseen step, -0.146 J.
 #[test]
-#[ignore = "not met: dt_autopilot 0.03 s in Jacobi, still air, 0.5 s: aircraft margin -0.0017 J (0 J at 0.1 and 0.9 s, and at 0.02 s; -0.146 J before the unseen step was counted). At 31.12 s a command read at a tick with no credit left was predicted at -0.038 N from the one-step-stale effort model and applied 0.029 N, near a kink of the clamped line, and stayed in effect for three steps; in light turbulence down to -0.0057 J (0.7 s, seed 2)"]
 fn passivity_holds_with_a_slower_autopilot_in_a_jacobi_master() {
     let cases = [
         (Algorithm::Jacobi, 0.02, 0.01),
