@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{92284fe1-27cd-8439-a3d3-8475c7c456b4}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{c1dec346-5df6-85fa-95f5-c4f6a8347d98}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -516,6 +516,9 @@
     <ScalarVariable name="t_cmd_hold" valueReference="152" description="Longest time the vehicle keeps a command it read in effect (the aircraft&apos;s autopilot period, t_cmd_hold): the PC reserves the command&apos;s energy over it, rounded up to whole communication steps; 0: the vehicle reads every command (one step)" causality="input" variability="continuous">
       <Real unit="s" min="0" max="60" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="e_drift" valueReference="153" description="Effort drift d the PC allowed for at this step at the unmodified command (pessimistic power + d |v|): the effort model&apos;s change over the last step, counted while the vehicle holds its commands longer than a step (t_cmd_hold), since in a Jacobi master a command acts one step after its model; 0 otherwise" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -558,6 +561,7 @@
       <Unknown index="148" dependencies="" dependenciesKind=""/>
       <Unknown index="149" dependencies="" dependenciesKind=""/>
       <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="111"/>
@@ -599,6 +603,7 @@
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
+      <Unknown index="154"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

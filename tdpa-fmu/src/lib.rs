@@ -268,15 +268,19 @@ pub struct State {
     /// trim of the command's own step, so that prediction and measurement share one reference.
     pub sent: [Option<SentCmd>; 2],
     /// The command the vehicle holds, from its echo (None: the command sent at the previous step).
-    #[serde(default)]
     pub held_cmd: Option<(f64, f64)>,
     /// Measured effort-model error: the largest |applied - predicted| effort of the recent commands,
     /// fading with [`F_ERR_MEMORY`], N.
     pub f_err: f64,
     /// The effort model the PC used at the previous step (its change is extrapolated over a vehicle's
     /// command hold, [`PcInput::model_prev`]).
-    #[serde(default)]
     pub model_prev: Option<EffortModel>,
+    /// The warning about a command hold that does not fit the communication step has been given
+    /// (once per instance).
+    pub hold_warned: bool,
+    /// A warning of the step just completed, for [`Model::take_warning`] (not part of the state).
+    #[serde(skip)]
+    pub warning: Option<String>,
     pub landing: LandingSm,
     pub model_err: EffortError,
     pub sensor: SensorError,
@@ -302,6 +306,8 @@ pub struct Outputs {
     pub fy_sent: f64,
     /// Effort error e the PC allowed for at this step, N.
     pub e_err: f64,
+    /// Effort drift d the PC allowed for at this step at the unmodified command, N.
+    pub e_drift: f64,
     pub x_rel_hat: f64,
     pub y_rel_hat: f64,
     pub age: f64,
@@ -644,6 +650,10 @@ impl Model for Tdpa {
         self.validate().map_err(|e| e.to_string())
     }
 
+    fn take_warning(&mut self) -> Option<String> {
+        self.s.warning.take()
+    }
+
     fn max_step(&self) -> f64 {
         // One PO/PC update per communication step: ΔT is the real step.
         f64::INFINITY
@@ -818,7 +828,18 @@ impl Model for Tdpa {
         };
         self.y.e_err = e_err;
         let dt_hold = hold_horizon(self.u.t_cmd_hold, dt);
-        let unseen = (dt_hold > dt).then(|| {
+        let holds = dt_hold > dt;
+        if !self.s.hold_warned && !hold_fits_steps(self.u.t_cmd_hold, dt) {
+            self.s.hold_warned = true;
+            self.s.warning = Some(format!(
+                "input t_cmd_hold = {} s is neither a whole number of communication steps ({dt} s) \
+                 nor divides one: the vehicle reads commands inside a step, whose applied effort then \
+                 mixes two commands; the passivity accounting assumes a command changes only at a \
+                 communication point, so the margin may fall below -eps",
+                self.u.t_cmd_hold
+            ));
+        }
+        let unseen = holds.then(|| {
             let (v_prev, chi_prev) = self.s.sent[0].map_or((v_land, 0.0), |c| (c.v, c.chi));
             Unseen {
                 p_held,
@@ -826,7 +847,8 @@ impl Model for Tdpa {
                 chi_prev,
             }
         });
-        let model_prev = self.s.model_prev.replace(model);
+        let model_prev = self.s.model_prev.replace(model).filter(|_| holds);
+        self.y.e_drift = model_prev.map_or(0.0, |p| model.drift_from(&p, kind, v_hat, chi_hat));
         let out = pc_step(
             &mut self.s.acc,
             &PcInput {
@@ -838,7 +860,7 @@ impl Model for Tdpa {
                 dt,
                 dt_hold,
                 unseen,
-                model_prev: model_prev.as_ref().filter(|_| dt_hold > dt),
+                model_prev: model_prev.as_ref(),
                 enabled: self.u.tdpa_on,
                 settings: &settings,
                 f_err: e_err,
@@ -890,6 +912,18 @@ impl Model for Tdpa {
 /// The PC's reserve horizon for a vehicle that keeps a command in effect for up to `t_cmd_hold` (s): whole
 /// communication steps of length `dt`, at least one (a command is in effect for the next step). A
 /// relative tolerance keeps an autopilot period of exactly n steps at n despite rounding.
+/// Whether a vehicle reading its commands every `t_cmd_hold` reads them at communication points only:
+/// the hold is a whole number of steps `dt`, or a whole number of holds make a step (0: every command).
+fn hold_fits_steps(t_cmd_hold: f64, dt: f64) -> bool {
+    let whole = |r: f64| (r - r.round()).abs() <= 1e-9 * r;
+    !(t_cmd_hold > 0.0 && dt > 0.0)
+        || if t_cmd_hold >= dt {
+            whole(t_cmd_hold / dt)
+        } else {
+            whole(dt / t_cmd_hold)
+        }
+}
+
 fn hold_horizon(t_cmd_hold: f64, dt: f64) -> f64 {
     let n = (t_cmd_hold / dt * (1.0 - 1e-9)).ceil();
     if n.is_finite() && n > 1.0 { n * dt } else { dt }
@@ -924,5 +958,16 @@ mod tests {
         assert_eq!(hold_horizon(0.02, dt), 2.0 * dt);
         assert_eq!(hold_horizon(0.015, dt), 2.0 * dt);
         assert_eq!(hold_horizon(0.03 + 1e-15, dt), 3.0 * dt);
+    }
+
+    #[test]
+    fn a_hold_fits_the_steps_when_its_ticks_fall_on_communication_points() {
+        let dt = 0.01;
+        for t_cmd_hold in [0.0, 0.001, 0.005, 0.01, 0.02, 0.03 + 1e-15, 0.05] {
+            assert!(hold_fits_steps(t_cmd_hold, dt), "{t_cmd_hold}");
+        }
+        for t_cmd_hold in [0.003, 0.015, 0.025, 0.035, f64::INFINITY] {
+            assert!(!hold_fits_steps(t_cmd_hold, dt), "{t_cmd_hold}");
+        }
     }
 }

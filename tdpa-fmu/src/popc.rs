@@ -529,15 +529,18 @@ pub struct PcInput<'a> {
     /// the safe side.
     pub unseen: Option<Unseen>,
     /// With a vehicle that holds its commands (`dt_hold` > `dt`): the effort model of the previous
-    /// step. The vehicle computes a held command's effort once, at the tick that reads it, from its
-    /// state then, up to `dt_hold` after the model the command is sized with (in a Jacobi master the
-    /// model is a step older). Over that time the effort at a fixed command moves with the state (on
-    /// the aircraft, TECS's thrust at a fixed speed command while the airspeed changes), by more than
-    /// the one-step error `f_err` measures where the command sits near a kink of the clamped line that
-    /// the line's drift moves across it. The PC extrapolates the model's change over the last step to
-    /// the hold, adding (`dt_hold`/`dt`) [`EffortModel::drift_from`] |y| to the pessimistic power.
-    /// `None` when the vehicle reads every command (the one-step error covers its one step of drift)
-    /// or at the first step.
+    /// step. The vehicle computes a command's effort once, at the tick that reads it, and holds it
+    /// over the hold; in a Jacobi master that tick's state is one step later than the model the
+    /// command is sized with (in the SSD's order the same). Over that step the effort at a fixed
+    /// command moves with the state (on the aircraft, TECS's thrust at a fixed speed command while the
+    /// airspeed changes), and where the command sits near a kink of the clamped line that the line's
+    /// drift moves across it, by more than the measured error `f_err` of recent commands shows (their
+    /// predictions and efforts may both have been on the clamp). The PC adds one step of the model's
+    /// change, [`EffortModel::drift_from`] |y|, to the pessimistic power: `dt_hold` already counts it
+    /// over the whole hold, which is what a misprediction costs before the measured error can act.
+    /// With every command read (`None`) a misprediction costs one step and `f_err` catches it at the
+    /// next. Also `None` at an instance's first step. The model-error study's noise enters as drift too
+    /// (the safe side).
     pub model_prev: Option<&'a EffortModel>,
     /// The PC may act (`tdpa_on`); the observer runs either way.
     pub enabled: bool,
@@ -586,12 +589,8 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     } = *inp;
     // Never less than one step: the command is in effect for at least the next one.
     let dt_hold = dt_hold.max(dt);
-    let drift = |v: f64, c: f64| {
-        model_prev.map_or(0.0, |prev| {
-            let d = dt_hold / dt * model.drift_from(prev, kind, v, c);
-            if d.is_finite() { d } else { 0.0 }
-        })
-    };
+    // Finite whenever both models are (the FMU refuses non-finite inputs).
+    let drift = |v: f64, c: f64| model_prev.map_or(0.0, |prev| model.drift_from(prev, kind, v, c));
     let p_hat = power_out(kind, model, v_hat, chi_hat, v_land);
     let e_pc_prev = acc.e_pc();
     acc.e_out += dt * p_hat.max(0.0);
@@ -640,7 +639,8 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
             pess(v, c)
         };
         // The scalar port's quadratic in closed form where it applies; the bracketed solver elsewhere.
-        let closed = (kind == PortKind::Scalar)
+        // The closed form takes the effort error as a constant; the drift varies with the command.
+        let closed = (kind == PortKind::Scalar && model_prev.is_none())
             .then(|| {
                 closed_form_scalar(model, &path, v_land, settings.safety, f_err, target, |l| {
                     power(&path, l)
@@ -991,17 +991,17 @@ mod tests {
     }
 
     #[test]
-    fn a_held_commands_effort_drift_is_extrapolated_over_the_hold() {
-        // TECS's thrust at a fixed speed command rises by 0.067 N per step while the airspeed falls;
+    fn a_held_commands_effort_drift_is_counted_over_the_hold() {
+        // TECS's thrust at a fixed speed command rises by 0.2 N per step while the airspeed falls;
         // below the kink at 20.45 m/s the effort sits at its lower bound, -0.05 N. A command read at
-        // a tick three steps after the model it was sized with acts with the line moved by 0.2 N.
-        let rate = 0.067;
+        // the tick one step after the model it was sized with (a Jacobi master) acts with the line
+        // moved by 0.2 N, and the autopilot holds that effort for the three steps of its period.
+        let rate = 0.2;
         let line = |f: f64| EffortModel {
             f_min: -0.05,
             ..model(f, 1.0)
         };
-        let (prev, now) = (line(-0.5 - rate), line(-0.5));
-        let later = line(-0.5 + 3.0 * rate);
+        let (prev, now, tick) = (line(-0.5 - rate), line(-0.5), line(-0.5 + rate));
         let credit = 0.001;
         for path in BOTH_PATHS {
             let s = on_path(path);
@@ -1015,9 +1015,9 @@ mod tests {
                         ..input(&now, 20.44, &s)
                     },
                 );
-                (o.v, 0.03 * later.long(o.v) * (o.v - 20.0))
+                (o.v, 0.03 * tick.long(o.v) * (o.v - 20.0))
             };
-            // With the drift extrapolated the hold fits, and the command still moves off v_land.
+            // With the drift counted the hold fits, and the command still moves off v_land.
             let (v, draw) = held(Some(&prev));
             assert!(draw <= credit + 1e-12, "{path:?}: {draw} J at {v} m/s");
             assert!(v > 20.1 && v < 20.44, "{path:?}: {v}");
@@ -1063,7 +1063,6 @@ mod tests {
                 &PcInput {
                     dt_hold: 0.02,
                     unseen: Some(unseen),
-                    model_prev: None,
                     ..input(&m, 25.0, &s)
                 },
             );

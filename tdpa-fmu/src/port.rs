@@ -145,13 +145,22 @@ impl EffortModel {
     /// wherever the command lies, a kink that moves across it included (the effort at a command on the
     /// clamped side just short of the kink changes by the bound's small change, then jumps with the
     /// line's once the kink has passed). The 2-D port adds the rotation of the effort vector with the
-    /// actual course, |f| |chi_act - chi_act,prev|.
+    /// actual course, |f| |chi_act - chi_act,prev|. An absent bound (infinite) has no change to
+    /// count; where a bound appears or vanishes between the two models the change of the clamped
+    /// effort at the command itself is counted as well, so the result stays finite.
     pub fn drift_from(&self, prev: &EffortModel, kind: PortKind, v: f64, chi: f64) -> f64 {
         let line = |m: &EffortModel| m.f + m.df_dv * (v - m.v_held);
-        let dl = (line(self) - line(prev))
-            .abs()
-            .max((self.f_min - prev.f_min).abs())
-            .max((self.f_max - prev.f_max).abs());
+        let change = |a: f64, b: f64| {
+            if a.is_finite() && b.is_finite() {
+                (a - b).abs()
+            } else {
+                0.0
+            }
+        };
+        let dl = change(line(self), line(prev))
+            .max(change(self.f_min, prev.f_min))
+            .max(change(self.f_max, prev.f_max))
+            .max(change(self.long(v), prev.long(v)));
         match kind {
             PortKind::Scalar => dl,
             PortKind::Vector => {
@@ -403,6 +412,11 @@ mod tests {
         let (prev, now) = (line(-0.567, -0.049), line(-0.5, -0.05));
         assert!((now.long(20.4) - prev.long(20.4)).abs() < 0.0011);
         assert!((now.drift_from(&prev, PortKind::Scalar, 20.4, 0.0) - 0.067).abs() < 1e-12);
+        // Absent bounds (the ground vehicle's) and a bound that appears: finite, at least the change.
+        let (free, bounded) = (line(-0.5, f64::NEG_INFINITY), line(-0.5, 0.2));
+        assert_eq!(free.drift_from(&free, PortKind::Scalar, 20.4, 0.0), 0.0);
+        let d = bounded.drift_from(&free, PortKind::Scalar, 20.4, 0.0);
+        assert!(d.is_finite() && (d - 0.3).abs() < 1e-12, "{d}");
     }
 
     #[test]

@@ -655,4 +655,13 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
     )
     .unit("s")
     .range(0.0, 60.0);
+    t.output(
+        "e_drift",
+        "Effort drift d the PC allowed for at this step at the unmodified command (pessimistic power + \
+        d |v|): the effort model's change over the last step, counted while the vehicle holds its \
+        commands longer than a step (t_cmd_hold), since in a Jacobi master a command acts one step \
+        after its model; 0 otherwise",
+        |m| m.y.e_drift,
+    )
+    .unit("N");
 }

@@ -1073,3 +1073,62 @@ fn a_held_commands_unseen_step_is_counted_before_the_new_command_is_sized() {
         );
     }
 }
+
+/// A command hold whose ticks fall inside a communication step (the aircraft's autopilot at 0.015 s
+/// under a 0.01 s step) is outside what the passivity accounting covers: the first step says so with
+/// fmi2Warning (its results stand), once; a hold of whole steps, or none, steps with fmi2OK.
+#[test]
+fn a_command_hold_inside_a_step_is_warned_about_once() {
+    for (t_cmd_hold, first) in [
+        (0.015, Status::Warning),
+        (0.02, Status::Ok),
+        (0.005, Status::Ok),
+        (0.0, Status::Ok),
+    ] {
+        let mut i = instance(1, 0, &[]);
+        assert_eq!(i.set("t_cmd_hold", t_cmd_hold), Status::Ok);
+        ground_ahead(&mut i);
+        assert_eq!(i.do_step(1.0, DT), first, "{t_cmd_hold} s");
+        if first == Status::Warning {
+            assert!(
+                i.logs()
+                    .iter()
+                    .any(|l| l.status == Status::Warning && l.message.contains("t_cmd_hold")),
+                "{:?}",
+                i.logs()
+            );
+        }
+        assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok, "{t_cmd_hold} s");
+        assert!(i.get("V_k_des").is_finite());
+    }
+}
+
+/// The effort model's change over a step is counted (`e_drift`) while the vehicle holds its commands
+/// longer than a step, and not otherwise: the drive force at the held command rises by 50 N between
+/// two steps.
+#[test]
+fn the_models_drift_is_counted_only_while_commands_are_held() {
+    for (t_cmd_hold, drift) in [(2.0 * DT, 50.0), (DT, 0.0), (0.0, 0.0)] {
+        let mut i = instance(1, 0, &[]);
+        assert_eq!(i.set("t_cmd_hold", t_cmd_hold), Status::Ok);
+        ground_ahead(&mut i);
+        // The held command stays the same (the echo), so the line moves by the change of f only.
+        for (n, v) in [("v_applied", 21.0), ("chi_applied", 0.0)] {
+            assert_eq!(i.set(n, v), Status::Ok);
+        }
+        assert_eq!(i.do_step(1.0, DT), Status::Ok);
+        assert_eq!(
+            i.get("e_drift"),
+            0.0,
+            "the first step has no model before it"
+        );
+        assert_eq!(i.set("f", 450.0), Status::Ok);
+        assert_eq!(i.do_step(1.0 + DT, DT), Status::Ok);
+        close(
+            i.get("e_drift"),
+            drift,
+            1e-9,
+            &format!("t_cmd_hold {t_cmd_hold} s"),
+        );
+    }
+}

@@ -1067,22 +1067,25 @@ fn passivity_holds_with_a_slower_autopilot() {
     let cases = [
         (Algorithm::GaussSeidel, 0.02, 0.01),
         (Algorithm::GaussSeidel, 0.03, 0.01),
+        (Algorithm::GaussSeidel, 0.05, 0.01),
         (Algorithm::GaussSeidel, 0.005, 0.0025),
     ];
     assert_passive_with_a_slower_autopilot(&cases);
 }
 
 /// R8 with a slower autopilot in a Jacobi master (libcosim, FMPy): as above, with the unseen step of
-/// a held command counted as spent (`PcInput::unseen`) and the effort model's drift extrapolated over
-/// the hold (`PcInput::model_prev`). Before the drift term: -0.0017 J at 0.03 s, 0.5 s (a command
-/// read at a tick with no credit left was predicted at -0.038 N from the one-step-stale model, near a
-/// kink of the clamped line that TECS's thrust line moved across at 0.067 N per step, and applied
-/// 0.029 N for three steps); before the unseen step, -0.146 J.
+/// a held command counted as spent (`PcInput::unseen`) and one step of the effort model's drift
+/// counted over the hold (`PcInput::model_prev`). Before the drift term: -0.0017 J at 0.03 s, 0.5 s
+/// (a command read at a tick with no credit left was predicted at -0.038 N from the one-step-stale
+/// model, near a kink of the clamped line that TECS's thrust line moved across at 0.067 N per step,
+/// and applied 0.029 N for three steps); before the unseen step, -0.146 J.
 #[test]
 fn passivity_holds_with_a_slower_autopilot_in_a_jacobi_master() {
     let cases = [
         (Algorithm::Jacobi, 0.02, 0.01),
         (Algorithm::Jacobi, 0.03, 0.01),
+        (Algorithm::Jacobi, 0.05, 0.01),
+        (Algorithm::Jacobi, 0.005, 0.0025),
     ];
     assert_passive_with_a_slower_autopilot(&cases);
 }
