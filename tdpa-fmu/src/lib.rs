@@ -272,11 +272,11 @@ pub struct State {
     /// Measured effort-model error: the largest |applied - predicted| effort of the recent commands,
     /// fading with [`F_ERR_MEMORY`], N.
     pub f_err: f64,
-    /// The effort model the PC used at the previous step (its change is extrapolated over a vehicle's
-    /// command hold, [`PcInput::model_prev`]).
+    /// The effort model the PC used at the previous step (one step of its change is counted while the
+    /// vehicle holds its commands, [`PcInput::model_prev`]).
     pub model_prev: Option<EffortModel>,
     /// The warning about a command hold that does not fit the communication step has been given
-    /// (once per instance).
+    /// (once per instance state: a restored earlier state warns again).
     pub hold_warned: bool,
     /// A warning of the step just completed, for [`Model::take_warning`] (not part of the state).
     #[serde(skip)]
@@ -909,9 +909,6 @@ impl Model for Tdpa {
     }
 }
 
-/// The PC's reserve horizon for a vehicle that keeps a command in effect for up to `t_cmd_hold` (s): whole
-/// communication steps of length `dt`, at least one (a command is in effect for the next step). A
-/// relative tolerance keeps an autopilot period of exactly n steps at n despite rounding.
 /// Whether a vehicle reading its commands every `t_cmd_hold` reads them at communication points only:
 /// the hold is a whole number of steps `dt`, or a whole number of holds make a step (0: every command).
 fn hold_fits_steps(t_cmd_hold: f64, dt: f64) -> bool {
@@ -924,6 +921,9 @@ fn hold_fits_steps(t_cmd_hold: f64, dt: f64) -> bool {
         }
 }
 
+/// The PC's reserve horizon for a vehicle that keeps a command in effect for up to `t_cmd_hold` (s): whole
+/// communication steps of length `dt`, at least one (a command is in effect for the next step). A
+/// relative tolerance keeps an autopilot period of exactly n steps at n despite rounding.
 fn hold_horizon(t_cmd_hold: f64, dt: f64) -> f64 {
     let n = (t_cmd_hold / dt * (1.0 - 1e-9)).ceil();
     if n.is_finite() && n > 1.0 { n * dt } else { dt }

@@ -146,8 +146,8 @@ impl EffortModel {
     /// clamped side just short of the kink changes by the bound's small change, then jumps with the
     /// line's once the kink has passed). The 2-D port adds the rotation of the effort vector with the
     /// actual course, |f| |chi_act - chi_act,prev|. An absent bound (infinite) has no change to
-    /// count; where a bound appears or vanishes between the two models the change of the clamped
-    /// effort at the command itself is counted as well, so the result stays finite.
+    /// count; the change of the clamped effort at the command itself is counted as well, which covers
+    /// a bound that appears or vanishes between the two models, so the result stays finite.
     pub fn drift_from(&self, prev: &EffortModel, kind: PortKind, v: f64, chi: f64) -> f64 {
         let line = |m: &EffortModel| m.f + m.df_dv * (v - m.v_held);
         let change = |a: f64, b: f64| {

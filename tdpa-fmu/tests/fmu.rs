@@ -1038,7 +1038,7 @@ fn a_held_commands_unseen_step_is_counted_before_the_new_command_is_sized() {
         assert_eq!(i.set("t_cmd_hold", 2.0 * DT), Status::Ok);
         ground_ahead(&mut i);
         // The vehicle holds a command of its own, 21 m/s along the runway, from the start: both steps'
-        // models are then the same line, so that no drift over the hold is extrapolated here.
+        // models are then the same line, so that no drift is counted here.
         for (n, v) in [("v_applied", 21.0), ("chi_applied", 0.0)] {
             assert_eq!(i.set(n, v), Status::Ok);
         }

@@ -1054,7 +1054,7 @@ fn assert_passive_with_a_slower_autopilot(cases: &[(Algorithm, f64, f64)]) {
     }
 }
 
-/// R8 with a slower autopilot: `dt_autopilot` of two and three communication steps, and the default
+/// R8 with a slower autopilot: `dt_autopilot` of two, three and five communication steps, and the default
 /// 5 ms autopilot under a 2.5 ms step (which also ticks every second step), in the SSD's stepping
 /// order. The autopilot reads its speed and course commands only at its ticks and keeps them in effect
 /// until the next, so every step of the hold draws the command's power again: the aircraft publishes
