@@ -890,6 +890,47 @@ fn carried_for_10_s(algorithm: Algorithm) {
     assert!(n >= 990, "10 s after the touchdown: {n} rows");
 }
 
+/// A still-air landing of the R8 tests at one-way delay `d` (TDPA on, `fig9.ssv` with its turbulence
+/// off), run to the touchdown or a crash with every step recorded: `extra` sets on top, `step` the
+/// communication step (None: the system's), and the columns each side's margin recomputation needs
+/// (`tdpa_{a,g}.` `fx_sent`, `fy_sent`, `E_in`, `E0`, `v_land`, `margin`) plus `record`.
+fn still_air_r8_run(
+    algorithm: Algorithm,
+    step: Option<f64>,
+    d: f64,
+    extra: &[String],
+    record: &[String],
+) -> Series {
+    let mut sets = delay_sets(d, true);
+    sets.push("aircraft.turbulence=0".into());
+    sets.extend_from_slice(extra);
+    let mut names: Vec<String> = ["a", "g"]
+        .iter()
+        .flat_map(|s| {
+            ["fx_sent", "fy_sent", "E_in", "E0", "v_land", "margin"]
+                .map(move |v| format!("tdpa_{s}.{v}"))
+        })
+        .collect();
+    names.extend_from_slice(record);
+    let mut sim = Simulation::new(
+        system(),
+        Options {
+            stop_time: Some(150.0),
+            step_size: step,
+            algorithm,
+            ssv_files: vec![ssv("fig9.ssv")],
+            sets,
+            stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
+            record: names,
+            decimation: 1,
+            ..Options::default()
+        },
+    )
+    .expect("simulation");
+    sim.run().expect("run");
+    sim.take_series()
+}
+
 /// The true margin of `tdpa_{side}` (J), recomputed from a run's records: credit (received E_in of the
 /// step before, plus E0) minus the sum of dt max(f_applied . (u - v_land e_x), 0), with the effort the
 /// TDPA sent at row k (the one the vehicle applied in its step ending at row k - 1) and the command `u`
@@ -930,36 +971,13 @@ fn recomputed_margin(s: &Series, side: &str, (v, chi): (&[f64], &[f64]), lag: us
 /// own `margin` must equal the recomputation.
 #[test]
 fn passivity_holds_in_a_jacobi_master() {
-    let sys = system();
     let mut worst = Vec::new();
     for d in [0.1, 0.5, 0.9] {
-        let mut sets = delay_sets(d, true);
-        sets.push("aircraft.turbulence=0".into());
-        let names: Vec<String> = ["a", "g"]
+        let record: Vec<String> = ["a", "g"]
             .iter()
-            .flat_map(|s| {
-                [
-                    "fx_sent", "fy_sent", "V_k_des", "chi_des", "E_in", "E0", "v_land", "margin",
-                ]
-                .map(move |v| format!("tdpa_{s}.{v}"))
-            })
+            .flat_map(|s| ["V_k_des", "chi_des"].map(move |v| format!("tdpa_{s}.{v}")))
             .collect();
-        let mut sim = Simulation::new(
-            sys,
-            Options {
-                stop_time: Some(150.0),
-                algorithm: Algorithm::Jacobi,
-                ssv_files: vec![ssv("fig9.ssv")],
-                sets,
-                stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
-                record: names,
-                decimation: 1,
-                ..Options::default()
-            },
-        )
-        .expect("simulation");
-        sim.run().expect("run");
-        let s = sim.take_series();
+        let s = still_air_r8_run(Algorithm::Jacobi, None, d, &[], &record);
         for side in ["a", "g"] {
             // The TDPA's own command of two steps before (Jacobi), not the vehicle's echo.
             let cmd = (
@@ -989,42 +1007,18 @@ fn passivity_holds_in_a_jacobi_master() {
 /// command each vehicle reports it applied (`V_k_des_applied`, `chi_des_applied`); the FMU's `margin`
 /// must equal the recomputation, every run must land, and every margin must stay >= -eps (R8).
 fn assert_passive_with_a_slower_autopilot(cases: &[(Algorithm, f64, f64)]) {
-    let sys = system();
     let mut worst = Vec::new();
     for &(algorithm, dt_ap, h) in cases {
         for d in [0.1, 0.5, 0.9] {
-            let mut sets = delay_sets(d, true);
-            sets.push("aircraft.turbulence=0".into());
-            sets.push(format!("aircraft.dt_autopilot={dt_ap}"));
-            let mut names: Vec<String> = ["a", "g"]
+            let mut record: Vec<String> = ["aircraft", "ugv"]
                 .iter()
-                .flat_map(|s| {
-                    ["fx_sent", "fy_sent", "E_in", "E0", "v_land", "margin"]
-                        .map(move |v| format!("tdpa_{s}.{v}"))
+                .flat_map(|i| {
+                    ["V_k_des_applied", "chi_des_applied"].map(move |v| format!("{i}.{v}"))
                 })
                 .collect();
-            for inst in ["aircraft", "ugv"] {
-                names.push(format!("{inst}.V_k_des_applied"));
-                names.push(format!("{inst}.chi_des_applied"));
-            }
-            names.push("ugv.landed".into());
-            let mut sim = Simulation::new(
-                sys,
-                Options {
-                    stop_time: Some(150.0),
-                    step_size: Some(h),
-                    algorithm,
-                    ssv_files: vec![ssv("fig9.ssv")],
-                    sets,
-                    stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
-                    record: names,
-                    decimation: 1,
-                    ..Options::default()
-                },
-            )
-            .expect("simulation");
-            sim.run().expect("run");
-            let s = sim.take_series();
+            record.push("ugv.landed".into());
+            let extra = [format!("aircraft.dt_autopilot={dt_ap}")];
+            let s = still_air_r8_run(algorithm, Some(h), d, &extra, &record);
             let case = format!("{algorithm:?}, dt_autopilot {dt_ap} s, step {h} s, {d} s");
             assert!(
                 col(&s, "ugv.landed").last() == Some(&1.0),
