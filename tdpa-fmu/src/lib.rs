@@ -539,6 +539,21 @@ impl Tdpa {
         self.y.fy_pred = e.vec[1];
     }
 
+    /// Once per instance state: a vehicle whose command hold neither fills whole steps nor divides one
+    /// reads its commands inside a step, which the passivity accounting does not cover.
+    fn warn_if_the_hold_misfits(&mut self, dt: f64) {
+        if !self.s.hold_warned && !hold_fits_steps(self.u.t_cmd_hold, dt) {
+            self.s.hold_warned = true;
+            self.s.warning = Some(format!(
+                "input t_cmd_hold = {} s is neither a whole number of communication steps ({dt} s) \
+                 nor divides one: the vehicle reads commands inside a step, whose applied effort then \
+                 mixes two commands; the passivity accounting assumes a command changes only at a \
+                 communication point, so the margin may fall below -eps",
+                self.u.t_cmd_hold
+            ));
+        }
+    }
+
     /// The packet's effort: the one applied over the previous step, or none.
     fn set_sent_effort(&mut self, e: Option<&Effort>) {
         let (f, f_lat, vec) = e.map_or((0.0, 0.0, [0.0; 2]), |e| (e.f, e.f_lat, e.vec));
@@ -829,16 +844,7 @@ impl Model for Tdpa {
         self.y.e_err = e_err;
         let dt_hold = hold_horizon(self.u.t_cmd_hold, dt);
         let holds = dt_hold > dt;
-        if !self.s.hold_warned && !hold_fits_steps(self.u.t_cmd_hold, dt) {
-            self.s.hold_warned = true;
-            self.s.warning = Some(format!(
-                "input t_cmd_hold = {} s is neither a whole number of communication steps ({dt} s) \
-                 nor divides one: the vehicle reads commands inside a step, whose applied effort then \
-                 mixes two commands; the passivity accounting assumes a command changes only at a \
-                 communication point, so the margin may fall below -eps",
-                self.u.t_cmd_hold
-            ));
-        }
+        self.warn_if_the_hold_misfits(dt);
         let unseen = holds.then(|| {
             let (v_prev, chi_prev) = self.s.sent[0].map_or((v_land, 0.0), |c| (c.v, c.chi));
             Unseen {

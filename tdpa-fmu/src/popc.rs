@@ -28,7 +28,8 @@
 //! Along the path it takes the point nearest û whose pessimistic power
 //! P + sigma (|P| + |f(u) - f(u_held)| |v|) + (e + d(u)) |v| (see [`power_pessimistic`],
 //! [`PcSettings::safety`], [`PcInput::f_err`]; d one step of the effort model's change, counted
-//! while the vehicle holds its commands, [`PcInput::model_prev`], 0 when it reads every command) satisfies ΔT_hold max(P, 0) <= max(W_avail, 0),
+//! while the vehicle holds its commands, [`PcInput::model_prev`], 0 when it reads every command)
+//! satisfies ΔT_hold max(P, 0) <= max(W_avail, 0),
 //! W_avail = E_in,received + E0 - max(E_out,sent, E_out,applied + E_unseen)(k - 1), with ΔT_hold the
 //! vehicle's command hold ([`PcInput::dt_hold`], ΔT when it reads every command) and E_unseen the
 //! unseen step of a held command ([`Unseen`], 0 then): a scan from û brackets the crossing, a safeguarded
@@ -531,8 +532,8 @@ pub struct PcInput<'a> {
     /// With a vehicle that holds its commands (`dt_hold` > `dt`): the effort model of the previous
     /// step. The vehicle computes a command's effort once, at the tick that reads it, and holds it
     /// over the hold; in a Jacobi master that tick's state is one step later than the model the
-    /// command is sized with (in the SSD's order the tick's state is the model's own). Over that step the effort at a fixed
-    /// command moves with the state (on the aircraft, TECS's thrust at a fixed speed command while the
+    /// command is sized with (in the SSD's order the tick's state is the model's own). Over that step
+    /// the effort at a fixed command moves with the state (on the aircraft, TECS's thrust at a fixed speed command while the
     /// airspeed changes), and where the command sits near a kink of the clamped line that the line's
     /// drift moves across it, by more than the measured error `f_err` of recent commands shows (their
     /// predictions and efforts may both have been on the clamp). The PC adds one step of the model's
