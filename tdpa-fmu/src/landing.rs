@@ -14,7 +14,7 @@
 //! | FLARE gate (instant) | - | |x_rel| <= gate_x, |y_rel| <= gate_y, ‖v_rel‖ <= gate_v, |phi| <= gate_phi -> FINAL, else RETRY |
 //! | FINAL (flare) | brakes to h_platform + h_hold (rate at most final_sink_rate) | h_des at the hold height and h_rel <= h_hold + gate_h_tol -> HOLD |
 //! | HOLD (flare) | holds h_platform + h_hold | commit: |x_rel| <= commit_x, |y_rel| <= commit_y, ‖v_rel‖ <= commit_v, sink -h_dot <= commit_sink -> TOUCHDOWN; HOLD longer than t_hold_max -> RETRY |
-//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below, then on at td_settle_rate (0: holds) | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
+//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below, then on at td_settle_rate (0: holds); with td_from_height from the aircraft's height at the commit when that is below h_des | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
 //! | RETRY | climbs at climb_rate to h_platform + h_sync | h_rel >= h_sync - retry_h_tol -> SYNC |
 //! | LANDED | goes on as in TOUCHDOWN (the contact itself is the ground vehicle's verdict) | terminal |
 //!
@@ -27,7 +27,9 @@
 //! rate in the step, fed forward by TECS so that the height follows a ramp without a steady lag) and
 //! the flare switch (DESCENT, FINAL, HOLD, TOUCHDOWN, RETRY, LANDED: a go-around near the platform needs the fast loop too; the aircraft's pitch loop tracks the height rate
 //! with its flare gains). Every phase moves h_des along one trajectory with bounded rate and
-//! vertical acceleration a_v_max (no steps in h_des or its rate into the TECS); APPROACH, SYNC and
+//! vertical acceleration a_v_max (no steps in h_des or its rate into the TECS; the one exception is
+//! the option `td_from_height`, off by default, whose commit moves h_des down to the aircraft, where
+//! TECS's own height reference then follows over FW_T_ALT_TC); APPROACH, SYNC and
 //! RETRY up at most at climb_rate, down at most at level_sink_rate. With `landing_enabled = false` (the paper's Fig. 11: no
 //! vertical alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
 
@@ -88,6 +90,11 @@ pub struct LandingParams {
     /// Rate at which h_des goes on down once it has reached h_platform - h_final_below (TOUCHDOWN and
     /// LANDED), m/s; 0 holds it there.
     pub td_settle_rate: f64,
+    /// At the commit the touchdown ramp starts at the aircraft's height when the flare has left it
+    /// below h_des (the trajectory from where the aircraft is, as PX4's flare starts from the present
+    /// height), instead of from the hold height, which the aircraft would wait for while it sinks at
+    /// less than td_sink_rate (off by default; see README, "The landing state machine").
+    pub td_from_height: bool,
     /// Largest vertical acceleration of the commanded height trajectory, m/s^2.
     pub a_v_max: f64,
     /// Rate of h_des down to a level (APPROACH, SYNC), m/s.
@@ -129,6 +136,7 @@ impl Default for LandingParams {
             commit_sink: 0.4,
             td_sink_rate: 0.2,
             td_settle_rate: 0.0,
+            td_from_height: false,
             a_v_max: 1.0,
             level_sink_rate: 1.5,
             h_commit: 0.3,
@@ -402,6 +410,9 @@ impl LandingSm {
                             && -o.h_dot <= p.commit_sink;
                         if commit {
                             self.phase = Phase::Touchdown;
+                            if p.td_from_height && o.h < self.h_des {
+                                self.h_des = o.h;
+                            }
                         } else {
                             self.t_hold += dt;
                             if self.t_hold > p.t_hold_max {
@@ -921,6 +932,30 @@ mod tests {
         let mut sm = hold();
         sm.step(&p, &obs(0.4, 0.4, h), DT);
         assert_eq!(sm.phase, Phase::Touchdown);
+    }
+
+    #[test]
+    fn with_td_from_height_the_touchdown_ramp_starts_at_the_aircraft_below_h_des() {
+        // The flare brought the aircraft 0.17 m below the hold height; it commits at once.
+        let h_hold = hand_params().h_platform + hand_params().h_hold;
+        let commit = |from_height: bool, h: f64| {
+            let p = LandingParams {
+                td_from_height: from_height,
+                ..hand_params()
+            };
+            let mut sm = LandingSm {
+                phase: Phase::Hold,
+                h_des: h_hold,
+                ..Default::default()
+            };
+            sm.step(&p, &obs(0.0, 0.0, h), DT);
+            assert_eq!(sm.phase, Phase::Touchdown);
+            sm.h_des
+        };
+        assert_eq!(commit(true, h_hold - 0.17), h_hold - 0.17);
+        // Off (the default), or an aircraft above h_des: the ramp starts at h_des.
+        assert_eq!(commit(false, h_hold - 0.17), h_hold);
+        assert_eq!(commit(true, h_hold + 0.1), h_hold);
     }
 
     #[test]

@@ -664,4 +664,10 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         |m| m.y.e_drift,
     )
     .unit("N");
+    t.parameter(
+        "td_from_height",
+        "At the touchdown commit the ramp starts at the aircraft's height when the flare has left it \
+        below h_des (false: from h_des, the hold height)",
+        fmi2_export::field!(p.landing.td_from_height),
+    );
 }
