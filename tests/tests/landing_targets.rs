@@ -706,9 +706,10 @@ fn turbulent_study(seeds: std::ops::RangeInclusive<i64>) -> Vec<Run> {
 /// Touchdown target 1: light turbulence (`fig9.ssv`), TDPA on, 9 delays x seeds 1-5: at least 43 of
 /// the 45 runs succeed (the flare's climb-rate loop, the touchdown commit rule, ground effect). Not
 /// met: 40 of 45; seed 2 touches down at 0.56-0.59 m/s at 0.2-0.5 s and at 0.62 m/s after one retry at
-/// 0.8 s (40 of 45 with the PC's admittance path, `pc_path = 0`; README, Touchdown).
+/// 0.8 s (40 of 45 with the PC's admittance path, `pc_path = 0`; README, Touchdown). At 22 m/s with
+/// the other targets kept (`landing22.ssv`) 42 of 45.
 #[test]
-#[ignore = "not met: 40 of 45 succeed (seed 2 sinks at 0.56-0.59 m/s at 0.2-0.5 s and at 0.62 m/s after one retry at 0.8 s); 43 of 45 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (13.2 s); README, Touchdown"]
+#[ignore = "not met: 40 of 45 succeed (seed 2 sinks at 0.56-0.59 m/s at 0.2-0.5 s and at 0.62 m/s after one retry at 0.8 s); at 22 m/s with every other target kept (fmus/landing/landing22.ssv and its neighbours) 41-43 of 45, about 0.92 over 828 runs, passing or not with 0.05 m/s of Z_sat_max_a; README, Touchdown"]
 fn light_turbulence_at_least_43_of_45_runs_succeed() {
     let runs = turbulent_cell(1..=5);
     let tab = table(&runs);
@@ -753,7 +754,7 @@ fn wilson_interval_matches_a_hand_value() {
 /// 190, 178 and 181; the 828 runs together 0.878 (0.854-0.899; 0.870 with the PC's admittance path),
 /// while a lower bound of 0.90 from 207 runs needs a rate of about 0.94 (docs/touchdown_study.md).
 #[test]
-#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; 196 of 207 at v_land 22 m/s with the slow touchdown and td_settle_rate 0.05 m/s, which loses R2 and the 11 s descent (13.2 s) (docs/touchdown_study.md, README)"]
+#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; at 22 m/s with every other target kept (fmus/landing/landing22.ssv and its neighbours) 753-768 of 828 (about 0.92, against the 0.94 that 195 of 207 needs) and 192-197 of 207 (docs/touchdown-sensitivity.md, README)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_study(1001..=1207);
     let n = runs.iter().filter(|r| success(r)).count();
