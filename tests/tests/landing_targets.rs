@@ -157,6 +157,11 @@ fn run_all(specs: Vec<(String, &'static [&'static str], Vec<String>)>) -> Vec<Ru
 
 /// The Fig. 9 sweep over `DELAYS` with `extra` overrides, one thread per run.
 fn sweep_with(on: bool, extra: &[&str]) -> Vec<Run> {
+    sweep_ssv(on, &["fig9.ssv"], extra)
+}
+
+/// The Fig. 9 sweep with the parameter sets `ssvs` (applied in turn) and `extra` overrides.
+fn sweep_ssv(on: bool, ssvs: &'static [&'static str], extra: &[&str]) -> Vec<Run> {
     run_all(
         DELAYS
             .iter()
@@ -164,7 +169,7 @@ fn sweep_with(on: bool, extra: &[&str]) -> Vec<Run> {
                 let label = format!("T = {t} s, TDPA {}", if on { "on" } else { "off" });
                 let mut sets = delay_sets(t, on);
                 sets.extend(extra.iter().map(|e| e.to_string()));
-                (label, &["fig9.ssv"][..], sets)
+                (label, ssvs, sets)
             })
             .collect(),
     )
@@ -786,6 +791,67 @@ fn still_air_every_run_succeeds_and_the_descent_takes_at_most_11_s() {
         .expect("a DESCENT");
     let d = r.t_land.expect("lands") - start;
     eprintln!("0.5 s: DESCENT at {start:.2} s, touchdown {d:.2} s later");
+    assert!(d <= 11.0, "DESCENT to touchdown {d} s\n{tab}");
+}
+
+/// The 22 m/s landing shipped as `fmus/landing/landing22.ssv` (README, "Why the unmet targets stay
+/// unmet"; docs/touchdown-sensitivity.md) keeps the still-air targets that hold with the default: R1,
+/// R2, R4 with R8 (its own T0), and the descent from DESCENT to touchdown at 0.5 s within 11 s.
+#[test]
+fn the_22_m_s_parameter_set_keeps_r1_r2_r4_and_the_11_s_descent() {
+    const SETS: &[&str] = &["fig9.ssv", "landing22.ssv"];
+    let (off, on) = std::thread::scope(|sc| {
+        let off = sc.spawn(|| sweep_ssv(false, SETS, &["aircraft.turbulence=0"]));
+        let on = sweep_ssv(true, SETS, &["aircraft.turbulence=0"]);
+        (off.join().expect("off"), on)
+    });
+    let t0 = off[0].t_land.expect("T0: TDPA off lands at 0.1 s");
+    let tab = format!("T0 = {t0:.2} s\n{}{}", table(&off), table(&on));
+    eprintln!("{tab}");
+    // R1.
+    for r in &off[..3] {
+        assert!(r.landed && r.retries == 0, "R1 {}\n{tab}", r.label);
+    }
+    assert!((30.0..=60.0).contains(&t0), "R1 T0\n{tab}");
+    // R2.
+    let retried = off[3..8].iter().filter(|r| r.landed && r.retries >= 1);
+    assert!(retried.count() >= 2, "R2 retries then lands\n{tab}");
+    let times: Vec<f64> = off[..8]
+        .iter()
+        .map(|r| {
+            r.t_land
+                .unwrap_or_else(|| panic!("R2 lands: {}\n{tab}", r.label))
+        })
+        .collect();
+    assert!(
+        times.windows(2).all(|w| w[1] >= w[0] - 0.5),
+        "R2 non-decreasing\n{tab}"
+    );
+    // R4 and R8.
+    for r in &on {
+        assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
+        assert!(r.dvz_td <= 0.25, "R4 sink {}\n{tab}", r.label);
+        assert!(
+            r.t_land.expect("lands") <= 1.3 * t0,
+            "R4 {}\n{tab}",
+            r.label
+        );
+        assert!(
+            r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
+            "R8 {}\n{tab}",
+            r.label
+        );
+    }
+    assert!(on[8].t_land.expect("lands") <= 1.15 * t0, "R4 0.9 s\n{tab}");
+    // The descent at 0.5 s.
+    let r = &on[4];
+    let (t, ph) = (&r.series.times, col(&r.series, "tdpa_a.phase"));
+    let start = (1..t.len())
+        .rev()
+        .find(|&k| ph[k] == 2.0 && ph[k - 1] != 2.0)
+        .map(|k| t[k])
+        .expect("a DESCENT");
+    let d = r.t_land.expect("lands") - start;
     assert!(d <= 11.0, "DESCENT to touchdown {d} s\n{tab}");
 }
 
