@@ -28,8 +28,9 @@
 //! the flare switch (DESCENT, FINAL, HOLD, TOUCHDOWN, RETRY, LANDED: a go-around near the platform needs the fast loop too; the aircraft's pitch loop tracks the height rate
 //! with its flare gains). Every phase moves h_des along one trajectory with bounded rate and
 //! vertical acceleration a_v_max (no steps in h_des or its rate into the TECS; the one exception is
-//! the option `td_from_height`, off by default, whose commit moves h_des down to the aircraft, where
-//! TECS's own height reference then follows over FW_T_ALT_TC); APPROACH, SYNC and
+//! the option `td_from_height`, off by default: at the first commit of an approach h_des steps down
+//! to the aircraft, by the 0.17 m the flare left it below the hold height in the still-air landing,
+//! and TECS's height-reference rate steps by that distance over FW_T_ALT_TC, -0.06 m/s); APPROACH, SYNC and
 //! RETRY up at most at climb_rate, down at most at level_sink_rate. With `landing_enabled = false` (the paper's Fig. 11: no
 //! vertical alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
 
@@ -233,6 +234,9 @@ pub struct LandingSm {
     /// Relative position at the last flare gate (for the record), m.
     pub gate_x_rel: f64,
     pub gate_y_rel: f64,
+    /// This approach's touchdown ramp has been started at the aircraft's height (`td_from_height`):
+    /// once per approach, so that a go-back to HOLD and a second commit do not step h_des again.
+    pub td_rebased: bool,
 }
 
 /// Height-command trajectory with bounded rate and vertical acceleration (a stand-in for PX4's
@@ -380,6 +384,7 @@ impl LandingSm {
                         && o.phi.abs() <= p.gate_phi;
                     if pass {
                         self.phase = Phase::Final;
+                        self.td_rebased = false;
                     } else {
                         self.retry();
                     }
@@ -410,8 +415,11 @@ impl LandingSm {
                             && -o.h_dot <= p.commit_sink;
                         if commit {
                             self.phase = Phase::Touchdown;
-                            if p.td_from_height && o.h < self.h_des {
+                            if p.td_from_height && !self.td_rebased && o.h < self.h_des {
+                                // Down to the aircraft, without an upward commanded rate.
                                 self.h_des = o.h;
+                                self.h_dot_des = self.h_dot_des.min(0.0);
+                                self.td_rebased = true;
                             }
                         } else {
                             self.t_hold += dt;
@@ -956,6 +964,46 @@ mod tests {
         // Off (the default), or an aircraft above h_des: the ramp starts at h_des.
         assert_eq!(commit(false, h_hold - 0.17), h_hold);
         assert_eq!(commit(true, h_hold + 0.1), h_hold);
+        // Once per approach: after a go-back to HOLD (a gust sinks it faster than commit_sink above
+        // h_commit) HOLD climbs h_des back towards the hold height, and the second commit starts the
+        // ramp from there, without a second step and without an upward rate fed forward by the step.
+        let p = LandingParams {
+            td_from_height: true,
+            ..hand_params()
+        };
+        let h = h_hold - 0.17;
+        assert!(h - p.h_platform > p.h_commit);
+        let mut sm = LandingSm {
+            phase: Phase::Hold,
+            h_des: h_hold,
+            ..Default::default()
+        };
+        sm.step(&p, &obs(0.0, 0.0, h), DT);
+        assert_eq!((sm.phase, sm.h_des), (Phase::Touchdown, h));
+        let mut gust = obs(0.0, 0.0, h);
+        gust.h_dot = -(p.commit_sink + 0.1);
+        sm.step(&p, &gust, DT);
+        assert_eq!(sm.phase, Phase::Hold);
+        for _ in 0..20 {
+            sm.step(&p, &gust, DT);
+            assert_eq!(sm.phase, Phase::Hold);
+        }
+        assert!(sm.h_des > h, "{}", sm.h_des);
+        sm.step(&p, &obs(0.0, 0.0, h), DT);
+        assert_eq!(sm.phase, Phase::Touchdown);
+        assert!(sm.h_des > h, "no second step: {}", sm.h_des);
+        // The step keeps no upward rate: a commit while HOLD still climbs starts the ramp at rest.
+        let mut sm = LandingSm {
+            phase: Phase::Hold,
+            h_des: h_hold - 0.05,
+            h_dot_des: 0.3,
+            ..Default::default()
+        };
+        sm.step(&p, &obs(0.0, 0.0, h), DT);
+        assert_eq!(
+            (sm.phase, sm.h_des, sm.h_dot_des),
+            (Phase::Touchdown, h, 0.0)
+        );
     }
 
     #[test]

@@ -664,10 +664,11 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         |m| m.y.e_drift,
     )
     .unit("N");
+    // Declared last so that every earlier value reference stays.
     t.parameter(
         "td_from_height",
-        "At the touchdown commit the ramp starts at the aircraft's height when the flare has left it \
-        below h_des (false: from h_des, the hold height)",
+        "At the first touchdown commit of an approach the ramp starts at the aircraft's height when \
+        the flare has left it below h_des (false: from h_des, the hold height)",
         fmi2_export::field!(p.landing.td_from_height),
     );
 }

@@ -245,10 +245,17 @@ fn tdpa_off_lands_without_retry_at_0_1_to_0_3_s() {
     let runs = still(false);
     let tab = table(runs);
     eprintln!("{tab}");
-    for r in &runs[..3] {
+    assert_r1(runs, &tab);
+}
+
+/// R1 on a TDPA-off sweep over `DELAYS`; returns its T0.
+fn assert_r1(off: &[Run], tab: &str) -> f64 {
+    for r in &off[..3] {
         assert!(r.landed && r.retries == 0, "R1 {}\n{tab}", r.label);
     }
-    assert!((30.0..=60.0).contains(&t0()), "R1 T0 = {}\n{tab}", t0());
+    let t0 = off[0].t_land.expect("T0: TDPA off lands at 0.1 s");
+    assert!((30.0..=60.0).contains(&t0), "R1 T0 = {t0}\n{tab}");
+    t0
 }
 
 /// R2 (paper Fig. 9, top): at two or more of the delays 0.4-0.8 s at least one automatic retry (the
@@ -257,7 +264,11 @@ fn tdpa_off_lands_without_retry_at_0_1_to_0_3_s() {
 #[test]
 fn tdpa_off_retries_then_lands_up_to_0_8_s_later_with_the_delay() {
     let runs = still(false);
-    let tab = table(runs);
+    assert_r2(runs, &table(runs));
+}
+
+/// R2 on a TDPA-off sweep over `DELAYS`.
+fn assert_r2(runs: &[Run], tab: &str) {
     let mid = &runs[3..8];
     assert!(
         mid.iter().filter(|r| r.landed && r.retries >= 1).count() >= 2,
@@ -302,6 +313,11 @@ fn tdpa_on_lands_everywhere_within_1_3_t0_and_at_0_9_s_within_1_15_t0() {
     let t0 = t0();
     let tab = format!("T0 = {t0:.2} s\n{}", table(runs));
     eprintln!("{tab}");
+    assert_r4_r8(runs, t0, &tab);
+}
+
+/// R4 and R8 on a TDPA-on still-air sweep over `DELAYS`, against the TDPA-off sweep's T0.
+fn assert_r4_r8(runs: &[Run], t0: f64, tab: &str) {
     for r in runs {
         assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
         // Still air: far from the 0.5 m/s sink limit (measured 0.14 m/s).
@@ -759,7 +775,7 @@ fn wilson_interval_matches_a_hand_value() {
 /// 190, 178 and 181; the 828 runs together 0.878 (0.854-0.899; 0.870 with the PC's admittance path),
 /// while a lower bound of 0.90 from 207 runs needs a rate of about 0.94 (docs/touchdown_study.md).
 #[test]
-#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; at 22 m/s with every other target kept (fmus/landing/landing22.ssv and its neighbours) 753-768 of 828 (about 0.92, against the 0.94 that 195 of 207 needs) and 192-197 of 207 (docs/touchdown-sensitivity.md, README)"]
+#[ignore = "not met: 178 of 207 succeed, Wilson 95 % lower bound 0.806 (< 0.90); 828 runs on four seed sets give 0.878 (0.854-0.899): touchdowns outside the limits, mostly on the sink; at 22 m/s with every other target kept (fmus/landing/landing22.ssv and its neighbours) 757-767 of 828 (about 0.92, against the 0.94 that 195 of 207 needs) and 192-197 of 207 (docs/touchdown-sensitivity.md, README)"]
 fn touchdown_study_wilson_lower_bound_at_least_0_90() {
     let runs = turbulent_study(1001..=1207);
     let n = runs.iter().filter(|r| success(r)).count();
@@ -782,21 +798,27 @@ fn still_air_every_run_succeeds_and_the_descent_takes_at_most_11_s() {
     for r in on.iter().chain(&off[..8]) {
         assert!(success(r), "{}\n{tab}", r.label);
     }
-    let r = &on[4];
+    let d = descent_time(&on[4]);
+    eprintln!("0.5 s: touchdown {d:.2} s after the start of the last DESCENT");
+    assert!(d <= 11.0, "DESCENT to touchdown {d} s\n{tab}");
+}
+
+/// Time from the start of the last DESCENT to the landing, s.
+fn descent_time(r: &Run) -> f64 {
     let (t, ph) = (&r.series.times, col(&r.series, "tdpa_a.phase"));
     let start = (1..t.len())
         .rev()
         .find(|&k| ph[k] == 2.0 && ph[k - 1] != 2.0)
         .map(|k| t[k])
         .expect("a DESCENT");
-    let d = r.t_land.expect("lands") - start;
-    eprintln!("0.5 s: DESCENT at {start:.2} s, touchdown {d:.2} s later");
-    assert!(d <= 11.0, "DESCENT to touchdown {d} s\n{tab}");
+    r.t_land.expect("lands") - start
 }
 
 /// The 22 m/s landing shipped as `fmus/landing/landing22.ssv` (README, "Why the unmet targets stay
 /// unmet"; docs/touchdown-sensitivity.md) keeps the still-air targets that hold with the default: R1,
-/// R2, R4 with R8 (its own T0), and the descent from DESCENT to touchdown at 0.5 s within 11 s.
+/// R2, R4 with R8 (against its own T0), every TDPA-on run and the TDPA-off runs up to 0.8 s succeed,
+/// and the descent from DESCENT to touchdown at 0.5 s takes at most 11 s. The set is in effect: the
+/// ground vehicle's command at the touchdown is within 1 m/s of its 22 m/s.
 #[test]
 fn the_22_m_s_parameter_set_keeps_r1_r2_r4_and_the_11_s_descent() {
     const SETS: &[&str] = &["fig9.ssv", "landing22.ssv"];
@@ -805,53 +827,23 @@ fn the_22_m_s_parameter_set_keeps_r1_r2_r4_and_the_11_s_descent() {
         let on = sweep_ssv(true, SETS, &["aircraft.turbulence=0"]);
         (off.join().expect("off"), on)
     });
-    let t0 = off[0].t_land.expect("T0: TDPA off lands at 0.1 s");
-    let tab = format!("T0 = {t0:.2} s\n{}{}", table(&off), table(&on));
+    let tab = format!("{}{}", table(&off), table(&on));
     eprintln!("{tab}");
-    // R1.
-    for r in &off[..3] {
-        assert!(r.landed && r.retries == 0, "R1 {}\n{tab}", r.label);
-    }
-    assert!((30.0..=60.0).contains(&t0), "R1 T0\n{tab}");
-    // R2.
-    let retried = off[3..8].iter().filter(|r| r.landed && r.retries >= 1);
-    assert!(retried.count() >= 2, "R2 retries then lands\n{tab}");
-    let times: Vec<f64> = off[..8]
-        .iter()
-        .map(|r| {
-            r.t_land
-                .unwrap_or_else(|| panic!("R2 lands: {}\n{tab}", r.label))
-        })
-        .collect();
-    assert!(
-        times.windows(2).all(|w| w[1] >= w[0] - 0.5),
-        "R2 non-decreasing\n{tab}"
-    );
-    // R4 and R8.
-    for r in &on {
-        assert!(r.landed && r.retries <= 1, "R4 {}\n{tab}", r.label);
-        assert!(r.dvz_td <= 0.25, "R4 sink {}\n{tab}", r.label);
+    for r in on.iter().chain(&off) {
+        let v = *col(&r.series, "tdpa_g.V_k_des").last().expect("rows");
         assert!(
-            r.t_land.expect("lands") <= 1.3 * t0,
-            "R4 {}\n{tab}",
-            r.label
-        );
-        assert!(
-            r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
-            "R8 {}\n{tab}",
+            (v - 22.0).abs() < 1.0,
+            "22 m/s in effect: {} {v}\n{tab}",
             r.label
         );
     }
-    assert!(on[8].t_land.expect("lands") <= 1.15 * t0, "R4 0.9 s\n{tab}");
-    // The descent at 0.5 s.
-    let r = &on[4];
-    let (t, ph) = (&r.series.times, col(&r.series, "tdpa_a.phase"));
-    let start = (1..t.len())
-        .rev()
-        .find(|&k| ph[k] == 2.0 && ph[k - 1] != 2.0)
-        .map(|k| t[k])
-        .expect("a DESCENT");
-    let d = r.t_land.expect("lands") - start;
+    let t0 = assert_r1(&off, &tab);
+    assert_r2(&off, &tab);
+    assert_r4_r8(&on, t0, &tab);
+    for r in on.iter().chain(&off[..8]) {
+        assert!(success(r), "{}\n{tab}", r.label);
+    }
+    let d = descent_time(&on[4]);
     assert!(d <= 11.0, "DESCENT to touchdown {d} s\n{tab}");
 }
 
