@@ -14,7 +14,7 @@
 //! | FLARE gate (instant) | - | |x_rel| <= gate_x, |y_rel| <= gate_y, ‖v_rel‖ <= gate_v, |phi| <= gate_phi -> FINAL, else RETRY |
 //! | FINAL (flare) | brakes to h_platform + h_hold (rate at most final_sink_rate) | h_des at the hold height and h_rel <= h_hold + gate_h_tol -> HOLD |
 //! | HOLD (flare) | holds h_platform + h_hold | commit: |x_rel| <= commit_x, |y_rel| <= commit_y, ‖v_rel‖ <= commit_v, sink -h_dot <= commit_sink -> TOUCHDOWN; HOLD longer than t_hold_max -> RETRY |
-//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below, then on at td_settle_rate (0: holds); with td_from_height from the aircraft's height at the commit when that is below h_des | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
+//! | TOUCHDOWN (flare) | ramps down at td_sink_rate to h_platform - h_final_below, then on at td_settle_rate (0: holds); with td_from_height from the aircraft's height, at the approach's first commit that finds it below h_des | h_rel <= h_touch: LANDED if |x_rel| <= touch_x and |y_rel| <= touch_y, else RETRY |
 //! | RETRY | climbs at climb_rate to h_platform + h_sync | h_rel >= h_sync - retry_h_tol -> SYNC |
 //! | LANDED | goes on as in TOUCHDOWN (the contact itself is the ground vehicle's verdict) | terminal |
 //!
@@ -28,11 +28,12 @@
 //! the flare switch (DESCENT, FINAL, HOLD, TOUCHDOWN, RETRY, LANDED: a go-around near the platform needs the fast loop too; the aircraft's pitch loop tracks the height rate
 //! with its flare gains). Every phase moves h_des along one trajectory with bounded rate and
 //! vertical acceleration a_v_max (no steps in h_des or its rate into the TECS; the one exception is
-//! the option `td_from_height`, off by default: at the first commit of an approach h_des steps down
-//! to the aircraft, by the 0.17 m the flare left it below the hold height in the still-air landing,
-//! and TECS's height-reference rate steps by that distance over FW_T_ALT_TC, -0.06 m/s); APPROACH, SYNC and
-//! RETRY up at most at climb_rate, down at most at level_sink_rate. With `landing_enabled = false` (the paper's Fig. 11: no
-//! vertical alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
+//! the option `td_from_height`, off by default: at most once per approach, at the first commit that
+//! finds the aircraft below it, h_des steps down to the aircraft, by the 0.17 m the flare left it
+//! below the hold height in the still-air landing, and TECS's height-reference rate steps by that
+//! distance over FW_T_ALT_TC, -0.06 m/s); APPROACH, SYNC and RETRY up at most at climb_rate, down
+//! at most at level_sink_rate. With `landing_enabled = false` (the paper's Fig. 11: no vertical
+//! alignment) the machine stays in SYNC and h_des = h_platform + h_sync forever.
 
 use crate::Tdpa;
 use fmi2_export::ClampOrNan;
@@ -91,10 +92,11 @@ pub struct LandingParams {
     /// Rate at which h_des goes on down once it has reached h_platform - h_final_below (TOUCHDOWN and
     /// LANDED), m/s; 0 holds it there.
     pub td_settle_rate: f64,
-    /// At the commit the touchdown ramp starts at the aircraft's height when the flare has left it
-    /// below h_des (the trajectory from where the aircraft is, as PX4's flare starts from the present
-    /// height), instead of from the hold height, which the aircraft would wait for while it sinks at
-    /// less than td_sink_rate (off by default; see README, "The landing state machine").
+    /// At most once per approach, at the first commit that finds the aircraft below h_des (the flare
+    /// left it there), the touchdown ramp starts at the aircraft's height (the trajectory from where
+    /// the aircraft is, as PX4's flare starts from the present height), instead of from the hold
+    /// height, which the aircraft would wait for while it sinks at less than td_sink_rate (off by
+    /// default; see README, "The landing state machine").
     pub td_from_height: bool,
     /// Largest vertical acceleration of the commanded height trajectory, m/s^2.
     pub a_v_max: f64,
@@ -1004,6 +1006,32 @@ mod tests {
             (sm.phase, sm.h_des, sm.h_dot_des),
             (Phase::Touchdown, h, 0.0)
         );
+        // No step while the aircraft is above h_des; the first commit that finds it below steps.
+        let mut sm = LandingSm {
+            phase: Phase::Hold,
+            h_des: h_hold,
+            ..Default::default()
+        };
+        sm.step(&p, &obs(0.0, 0.0, h_hold + 0.05), DT);
+        assert_eq!(
+            (sm.phase, sm.h_des, sm.td_rebased),
+            (Phase::Touchdown, h_hold, false)
+        );
+        sm.phase = Phase::Hold;
+        sm.step(&p, &obs(0.0, 0.0, h), DT);
+        assert_eq!(
+            (sm.phase, sm.h_des, sm.td_rebased),
+            (Phase::Touchdown, h, true)
+        );
+        // Passing the flare gate begins a new approach, which may step again.
+        let mut sm = LandingSm {
+            phase: Phase::Descent,
+            h_des: 3.3,
+            td_rebased: true,
+            ..Default::default()
+        };
+        sm.step(&p, &obs(0.2, 0.2, 3.2), DT);
+        assert_eq!((sm.phase, sm.td_rebased), (Phase::Final, false));
     }
 
     #[test]

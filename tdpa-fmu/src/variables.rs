@@ -667,8 +667,9 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
     // Declared last so that every earlier value reference stays.
     t.parameter(
         "td_from_height",
-        "At the first touchdown commit of an approach the ramp starts at the aircraft's height when \
-        the flare has left it below h_des (false: from h_des, the hold height)",
+        "At most once per approach, at the first touchdown commit that finds the aircraft below h_des \
+        (where the flare left it), the ramp starts at the aircraft's height (false: from h_des, the \
+        hold height)",
         fmi2_export::field!(p.landing.td_from_height),
     );
 }

@@ -817,8 +817,8 @@ fn descent_time(r: &Run) -> f64 {
 /// The 22 m/s landing shipped as `fmus/landing/landing22.ssv` (README, "Why the unmet targets stay
 /// unmet"; docs/touchdown-sensitivity.md) keeps the still-air targets that hold with the default: R1,
 /// R2, R4 with R8 (against its own T0), every TDPA-on run and the TDPA-off runs up to 0.8 s succeed,
-/// and the descent from DESCENT to touchdown at 0.5 s takes at most 11 s. The set is in effect: the
-/// ground vehicle's command at the touchdown is within 1 m/s of its 22 m/s.
+/// and the descent from DESCENT to touchdown at 0.5 s takes at most 11 s. The set is in effect: both
+/// vehicles' speed commands start at its v_land of 22 m/s.
 #[test]
 fn the_22_m_s_parameter_set_keeps_r1_r2_r4_and_the_11_s_descent() {
     const SETS: &[&str] = &["fig9.ssv", "landing22.ssv"];
@@ -830,12 +830,10 @@ fn the_22_m_s_parameter_set_keeps_r1_r2_r4_and_the_11_s_descent() {
     let tab = format!("{}{}", table(&off), table(&on));
     eprintln!("{tab}");
     for r in on.iter().chain(&off) {
-        let v = *col(&r.series, "tdpa_g.V_k_des").last().expect("rows");
-        assert!(
-            (v - 22.0).abs() < 1.0,
-            "22 m/s in effect: {} {v}\n{tab}",
-            r.label
-        );
+        for side in ["a", "g"] {
+            let v = col(&r.series, &format!("tdpa_{side}.V_k_des"))[0];
+            assert_eq!(v, 22.0, "22 m/s in effect: {} tdpa_{side}\n{tab}", r.label);
+        }
     }
     let t0 = assert_r1(&off, &tab);
     assert_r2(&off, &tab);
