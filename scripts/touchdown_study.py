@@ -2,7 +2,7 @@
 interval and the distribution of touchdown sink rates.
 
 Usage:
-  .venv/bin/python scripts/touchdown_study.py [--runs 207] [--seed0 1001] [--ssv fig9.ssv]
+  .venv/bin/python scripts/touchdown_study.py [--runs 207] [--seed0 1001] [--ssv fig9.ssv [--ssv ...]]
       [--delays 0.1,...,0.9] [--design independent|paired] [--tdpa on|off] [--set INST.VAR=VALUE ...] [--jobs N]
       [--system fmus/Landing.ssp] [--markdown docs/touchdown_study.md] [--png docs/figures/touchdown_sinks.png]
       [--json out/touchdown.json]
@@ -10,7 +10,9 @@ Usage:
 Run k (k = 0 .. runs-1) uses the delay delays[k % len(delays)] (one way, both links) and the turbulence
 seed (`aircraft.turb_seed`) seed0 + k (`--design independent`, the default) or seed0 + k // len(delays)
 (`--design paired`: one gust history for a whole cycle of delays, for comparing delays), with the
-parameter set `--ssv` of the packaged system (default `fig9.ssv`: light Dryden turbulence, MIL-F-8785C)
+parameter sets `--ssv` (a path, or the name of one of the packaged system's `fmus/landing/*.ssv`;
+several apply in turn, e.g. `--ssv fig9.ssv --ssv landing22.ssv`; default `fig9.ssv`: light Dryden
+turbulence, MIL-F-8785C)
 and TDPA on. The default seeds start at 1001, so that no test's seed (the tests use 1-5 and a few
 10-digit ones) is part of the study.
 
@@ -74,11 +76,20 @@ def seeds(runs, seed0, n_delays, design):
     return [seed0 + k for k in range(runs)]
 
 
+def resolve_ssv(name):
+    """A parameter set given as a path, or by the name of one of the packaged system's sets."""
+    for p in (pathlib.Path(name), LANDING / name):
+        if p.is_file():
+            return str(p)
+    raise ValueError(f"parameter set {name}: no such file, nor in {LANDING}")
+
+
 def study(runs, seed0=1001, ssv=None, delays=DELAYS, on=True, sets=(), jobs=None, system=None,
           design="independent"):
+    """`ssv`: one parameter set or a list of them (applied in turn); None: `fig9.ssv`."""
     system = system or SYSTEM
-    if ssv is None:
-        ssv = str(LANDING / "fig9.ssv")
+    names = ["fig9.ssv"] if ssv is None else [ssv] if isinstance(ssv, str) else list(ssv)
+    ssv = [resolve_ssv(n) for n in names]
     specs = list(zip([delays[k % len(delays)] for k in range(runs)], seeds(runs, seed0, len(delays), design)))
     with cf.ThreadPoolExecutor(jobs or os.cpu_count() or 2) as ex:
         rows = list(ex.map(lambda s: one(system, ssv, s[0], s[1], on, sets), specs))
@@ -88,7 +99,8 @@ def study(runs, seed0=1001, ssv=None, delays=DELAYS, on=True, sets=(), jobs=None
     for r in rows:
         outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
     return {"runs": len(rows), "successes": k, "rate": k / max(1, len(rows)), "wilson95": [lo, hi],
-            "outcomes": outcomes, "seed0": seed0, "design": design, "ssv": pathlib.Path(ssv).name, "tdpa_on": on,
+            "outcomes": outcomes, "seed0": seed0, "design": design,
+            "ssv": " + ".join(pathlib.Path(p).name for p in ssv), "tdpa_on": on,
             "sets": list(sets), "rows": rows}
 
 
@@ -154,7 +166,9 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("--runs", type=int, default=207)
     ap.add_argument("--seed0", type=int, default=1001)
-    ap.add_argument("--ssv", default=None, help="parameter set file (default: the system's fig9.ssv)")
+    ap.add_argument("--ssv", action="append", default=None,
+                    help="parameter set: a path or the name of a packaged one; repeat to apply several in turn "
+                         "(default: fig9.ssv)")
     ap.add_argument("--delays", default=",".join(str(d) for d in DELAYS))
     ap.add_argument("--tdpa", choices=["on", "off"], default="on")
     ap.add_argument("--design", choices=["independent", "paired"], default="independent",
@@ -169,6 +183,11 @@ def main(argv=None):
     if a.runs < 1:
         ap.error("--runs must be at least 1")
     delays = [float(x) for x in a.delays.split(",") if x]
+    try:
+        for n in a.ssv or []:
+            resolve_ssv(n)
+    except ValueError as e:
+        ap.error(str(e))
     res = study(a.runs, a.seed0, a.ssv, delays, a.tdpa == "on", a.sets, a.jobs, a.system, a.design)
     text = markdown(res)
     print(text)

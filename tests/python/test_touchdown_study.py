@@ -1,6 +1,7 @@
 """scripts/touchdown_study.py: a short study (three runs of the light-turbulence cell) reports each run's
 outcome, the success count and a Wilson interval that contains the observed rate; the Markdown names
-the counts. About 3 s."""
+the counts; parameter sets by name or path, several in turn, and a missing one is an error before any
+run. About 4 s."""
 import importlib.util
 import sys
 
@@ -39,3 +40,21 @@ def test_short_study(tmp_path):
         assert r["outcome"] in ("landed", "landed after more than one retry", "touchdown outside the limits",
                                 "crashed", "no touchdown")
         assert r["success"] == (r["outcome"] == "landed")
+
+
+def test_parameter_sets_by_name_or_path_and_in_turn(capsys):
+    # By name (the packaged set) and by path give the same set; several apply in turn.
+    assert study.resolve_ssv("fig9.ssv") == str(study.LANDING / "fig9.ssv")
+    path = str(ROOT / "fmus" / "landing" / "fig9.ssv")
+    assert study.resolve_ssv(path) == path
+    res = study.study(1, 7, ["fig9.ssv", "landing22.ssv"], [0.5])
+    assert res["ssv"] == "fig9.ssv + landing22.ssv"
+    assert res["rows"][0]["outcome"] != "error", res["rows"][0]
+    # A missing set stops with a clear message before any run.
+    try:
+        study.main(["--runs", "1", "--ssv", "no_such_set.ssv"])
+    except SystemExit as e:
+        assert e.code == 2
+    else:
+        raise AssertionError("a missing parameter set was accepted")
+    assert "no_such_set.ssv: no such file" in capsys.readouterr().err
