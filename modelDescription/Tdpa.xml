@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{45b092dd-15c0-84a0-8e12-e1742595ad28}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tdpa" guid="{a2b8b6d0-475c-8d46-a09c-9e4783491d1b}" description="Cooperative position synchronisation with TDPA passivity observer/controller and landing state machine (one instance per vehicle)" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tdpa" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="(m/s)/N">
@@ -521,6 +521,9 @@
     </ScalarVariable>
     <ScalarVariable name="td_from_height" valueReference="154" description="At most once per approach, at the first touchdown commit that finds the aircraft below h_des (where the flare left it), the ramp starts at the aircraft&apos;s height (false: from h_des, the hold height)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_floor" valueReference="155" description="Floor of the observer W that the PC keeps, out of the initial storage E0: it acts when the predicted W would fall below min(w_floor, E0), so that a one-step misprediction of the applied effort&apos;s energy smaller than that is paid from the floor, not from passivity (a lower tank threshold; no effect with budget = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" min="0" max="1000000" start="0.01"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -51,6 +51,11 @@ pub struct Params {
     pub f_eps: f64,
     /// Relative effort uncertainty the PC allows for (see [`popc::PcSettings::safety`]).
     pub pc_safety: f64,
+    /// Floor of the observer the PC keeps, out of the initial storage ([`popc::PcSettings::floor`]), J.
+    /// The default, 0.01 J, is about three times the largest one-step misprediction of the applied
+    /// effort's energy measured in any study (0.0035 J: a gust within the step before a slower
+    /// autopilot's tick in a Jacobi master) and 7e-6 of the aircraft's E0 in the default landing.
+    pub w_floor: f64,
     /// Path of a modified command: 0 = admittance (towards the centre of the feasible set), 1 = flow
     /// scaling (towards the neutral command); see [`popc::PcPath`].
     pub pc_path: i32,
@@ -84,6 +89,7 @@ impl Default for Params {
             eps: 1e-6,
             f_eps: 1e-3,
             pc_safety: 0.2,
+            w_floor: 0.01,
             pc_path: PcPath::default().code(),
             budget: 1,
             e0_scale: 1.0,
@@ -380,6 +386,7 @@ impl Tdpa {
             eps: self.p.eps,
             f_eps: self.p.f_eps,
             safety: self.p.pc_safety,
+            floor: self.p.w_floor,
             path: PcPath::from_code(self.p.pc_path).unwrap_or_default(),
             ..PcSettings::default()
         }

@@ -183,6 +183,11 @@ pub struct PcSettings {
     pub safety: f64,
     /// The path of a modified command.
     pub path: PcPath,
+    /// Floor of the observer the PC keeps, out of the initial storage, J: it acts when the predicted W
+    /// would fall below `min(floor, E0)`, so that a one-step misprediction of the applied effort's
+    /// energy smaller than that is paid from the floor, not from passivity (the lower threshold of an
+    /// energy tank, Franken et al. 2011). Zero with the paper-literal accounting (E0 = 0).
+    pub floor: f64,
 }
 
 impl Default for PcSettings {
@@ -194,6 +199,7 @@ impl Default for PcSettings {
             dv_path_max: 50.0,
             safety: 0.0,
             path: PcPath::default(),
+            floor: 0.0,
         }
     }
 }
@@ -626,13 +632,16 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
         if p.is_finite() { dt * p.max(0.0) } else { 0.0 }
     });
     let spent = acc.e_out_sent.max(acc.e_out_applied + e_unseen);
-    let trigger = acc.credit() - spent - dt_hold * pess(v_hat, chi_hat).max(0.0) < -settings.eps;
+    // The part of the initial storage kept back against a misprediction (none without E0).
+    let floor = settings.floor.min(acc.e0).max(0.0);
+    let trigger =
+        acc.credit() - spent - dt_hold * pess(v_hat, chi_hat).max(0.0) < floor - settings.eps;
     if enabled && trigger {
         // Energy available for this command's output: what entered minus what has left so far. A
         // deficit (only possible within eps, or after an incomplete step) cannot be paid back with
         // negative power under eq. 7's positive-part bookkeeping, so the target is at least "no output
         // power". Spread over the reserve horizon: the command may draw it for dt_hold.
-        let avail = (acc.credit() - spent).max(0.0);
+        let avail = (acc.credit() - spent - floor).max(0.0);
         let target = avail / dt_hold;
         let mut path = choose_path(kind, model, v_hat, chi_hat, v_land, settings);
         let power = |path: &Path, l: f64| {
@@ -900,6 +909,51 @@ mod tests {
         assert!((0.01 * o.p_sent - 1.0).abs() < 1e-12, "{}", o.p_sent);
         assert!((a.credit() - a.e_out_sent).abs() < 1e-12);
         let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active && 0.01 * o.p_sent < 1e-12);
+    }
+
+    #[test]
+    fn the_floor_keeps_back_part_of_the_initial_storage_and_nothing_without_it() {
+        let s = PcSettings {
+            floor: 0.05,
+            ..Default::default()
+        };
+        let m = model(12.0, 5.5);
+        // E0 = 0.2 J: the PC lets out 0.15 J and keeps 0.05 J, so an effort that turns out 10 %
+        // above the model's (0.015 J more) is paid from the floor, W stays >= 0.
+        let mut a = Accounts {
+            e0: 0.2,
+            ..Default::default()
+        };
+        let o = pc_step(&mut a, &input(&m, 25.0, &s));
+        assert!(o.active && !o.incomplete);
+        assert!(
+            (a.credit() - a.e_out_sent - 0.05).abs() < 1e-12,
+            "{}",
+            a.e_out_sent
+        );
+        let applied = 0.01 * 1.1 * m.long(o.v) * (o.v - 20.0);
+        assert!(a.credit() - applied >= 0.0, "{applied}");
+        // A command that leaves more than the floor passes unmodified.
+        let mut b = Accounts {
+            e0: 3.0,
+            ..Default::default()
+        };
+        assert!(!pc_step(&mut b, &input(&m, 25.0, &s)).active);
+        // The floor is at most E0: with the paper-literal accounting (E0 = 0) the PC acts exactly as
+        // without it, at W = 0.
+        for e_in in [0.0, 0.2] {
+            let (mut c, mut d) = (credited(e_in), credited(e_in));
+            let oc = pc_step(&mut c, &input(&m, 25.0, &s));
+            let od = pc_step(&mut d, &input(&m, 25.0, &PcSettings::default()));
+            assert_eq!((oc.v, oc.active), (od.v, od.active));
+        }
+        // A floor above E0 keeps back all of it, never more.
+        let mut e = Accounts {
+            e0: 0.02,
+            ..Default::default()
+        };
+        let o = pc_step(&mut e, &input(&m, 25.0, &s));
         assert!(o.active && 0.01 * o.p_sent < 1e-12);
     }
 

@@ -672,4 +672,15 @@ pub(crate) fn declare(t: &mut VarTable<Tdpa>) {
         hold height)",
         fmi2_export::field!(p.landing.td_from_height),
     );
+    // Declared last so that every earlier value reference stays.
+    t.parameter(
+        "w_floor",
+        "Floor of the observer W that the PC keeps, out of the initial storage E0: it acts when the \
+        predicted W would fall below min(w_floor, E0), so that a one-step misprediction of the applied \
+        effort's energy smaller than that is paid from the floor, not from passivity (a lower tank \
+        threshold; no effect with budget = 0)",
+        fmi2_export::field!(p.w_floor),
+    )
+    .unit("J")
+    .range(0.0, 1e6);
 }

@@ -1105,6 +1105,75 @@ fn assert_passive_with_a_slower_autopilot(cases: &[(Algorithm, f64, f64)]) {
     }
 }
 
+/// R8 with a slower autopilot in light turbulence, in both masters: `dt_autopilot` 0.02 / 0.03 /
+/// 0.05 s, delays 0.1-0.9 s in steps of 0.2 s, `fig9.ssv` seeds 1-3 (90 runs per master). A gust within
+/// the step before a tick can move the effort by more than the model and the measured error allow
+/// (Jacobi, 0.03 s, 0.7 s, seed 2: TECS's lower thrust bound fell from 5.6 N to 0.07 N, -0.0035 J);
+/// the PC's floor of the observer (`w_floor`, 0.01 J of E0) pays such a misprediction.
+#[test]
+fn passivity_holds_with_a_slower_autopilot_in_turbulence_in_both_masters() {
+    let cases: Vec<(Algorithm, f64, f64, u32)> = [Algorithm::GaussSeidel, Algorithm::Jacobi]
+        .into_iter()
+        .flat_map(|a| {
+            [0.02, 0.03, 0.05].into_iter().flat_map(move |dt_ap| {
+                [0.1, 0.3, 0.5, 0.7, 0.9]
+                    .into_iter()
+                    .flat_map(move |d| (1..=3).map(move |seed| (a, dt_ap, d, seed)))
+            })
+        })
+        .collect();
+    let worst: Vec<(String, f64)> = std::thread::scope(|sc| {
+        let hs: Vec<_> = cases
+            .chunks(cases.len().div_ceil(4))
+            .map(|chunk| {
+                sc.spawn(move || {
+                    chunk
+                        .iter()
+                        .map(|&(algorithm, dt_ap, d, seed)| {
+                            let mut sets = delay_sets(d, true);
+                            sets.push(format!("aircraft.dt_autopilot={dt_ap}"));
+                            sets.push(format!("aircraft.turb_seed={seed}"));
+                            let mut sim = Simulation::new(
+                                system(),
+                                Options {
+                                    stop_time: Some(150.0),
+                                    algorithm,
+                                    ssv_files: vec![ssv("fig9.ssv")],
+                                    sets,
+                                    stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
+                                    record: vec!["tdpa_a.margin".into(), "tdpa_g.margin".into()],
+                                    decimation: 1,
+                                    ..Options::default()
+                                },
+                            )
+                            .expect("simulation");
+                            sim.run().expect("run");
+                            let s = sim.take_series();
+                            let min = ["a", "g"]
+                                .iter()
+                                .flat_map(|side| col(&s, &format!("tdpa_{side}.margin")).to_vec())
+                                .fold(f64::INFINITY, f64::min);
+                            let case = format!(
+                                "{algorithm:?}, dt_autopilot {dt_ap} s, {d} s, seed {seed}"
+                            );
+                            (case, min)
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        hs.into_iter()
+            .flat_map(|h| h.join().expect("runs"))
+            .collect()
+    });
+    assert_eq!(worst.len(), 90);
+    let bad: Vec<_> = worst.iter().filter(|(_, m)| *m < -MARGIN_TOL).collect();
+    assert!(
+        bad.is_empty(),
+        "R8 in turbulence with a slower autopilot: {bad:?}"
+    );
+}
+
 /// R8 with a slower autopilot: `dt_autopilot` of two, three and five communication steps, and the default
 /// 5 ms autopilot under a 2.5 ms step (which also ticks every second step), in the SSD's stepping
 /// order. The autopilot reads its speed and course commands only at its ticks and keeps them in effect
