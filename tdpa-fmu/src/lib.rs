@@ -52,9 +52,9 @@ pub struct Params {
     /// Relative effort uncertainty the PC allows for (see [`popc::PcSettings::safety`]).
     pub pc_safety: f64,
     /// Floor of the observer the PC keeps, out of the initial storage ([`popc::PcSettings::floor`]), J.
-    /// The default, 0.01 J, is about three times the largest one-step misprediction of the applied
-    /// effort's energy measured in any study (0.0035 J: a gust within the step before a slower
-    /// autopilot's tick in a Jacobi master) and 7e-6 of the aircraft's E0 in the default landing.
+    /// The default is about three times the largest one-step misprediction of the applied effort's
+    /// energy measured in any study (0.0035 J: a gust within the step before a slower autopilot's tick
+    /// in a Jacobi master), and a few millionths of the aircraft's E0 in the default landing.
     pub w_floor: f64,
     /// Path of a modified command: 0 = admittance (towards the centre of the feasible set), 1 = flow
     /// scaling (towards the neutral command); see [`popc::PcPath`].

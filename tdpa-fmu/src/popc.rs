@@ -168,7 +168,8 @@ pub fn initial_budget(rel: [f64; 2], effort: [f64; 2]) -> f64 {
 /// Numerical settings of the PC.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PcSettings {
-    /// The PC acts when W < -eps, J (`docs/tdpa-design.md`, pitfalls e and h).
+    /// The PC acts when the predicted W < min(floor, E0) - eps, J (`docs/tdpa-design.md`, pitfalls e
+    /// and h).
     pub eps: f64,
     /// Efforts with |f| <= f_eps count as vanishing: β is then not reported (0), N.
     pub f_eps: f64,
@@ -637,8 +638,9 @@ pub fn pc_step(acc: &mut Accounts, inp: &PcInput) -> PcOut {
     let trigger =
         acc.credit() - spent - dt_hold * pess(v_hat, chi_hat).max(0.0) < floor - settings.eps;
     if enabled && trigger {
-        // Energy available for this command's output: what entered minus what has left so far. A
-        // deficit (only possible within eps, or after an incomplete step) cannot be paid back with
+        // Energy available for this command's output: what entered minus what has left so far, less
+        // the floor. A deficit (only possible within eps, after an incomplete step, or after a
+        // misprediction paid from the floor) cannot be paid back with
         // negative power under eq. 7's positive-part bookkeeping, so the target is at least "no output
         // power". Spread over the reserve horizon: the command may draw it for dt_hold.
         let avail = (acc.credit() - spent - floor).max(0.0);
@@ -940,6 +942,20 @@ mod tests {
             ..Default::default()
         };
         assert!(!pc_step(&mut b, &input(&m, 25.0, &s)).active);
+        // One that fits W >= 0 but leaves less than the floor (1.975 J of 2 J) is modified to leave
+        // the floor; without the floor it passes.
+        let mut b = Accounts {
+            e0: 2.0,
+            ..Default::default()
+        };
+        let o = pc_step(&mut b, &input(&m, 25.0, &s));
+        assert!(o.active && !o.incomplete);
+        assert!((b.e_out_sent - 1.95).abs() < 1e-12, "{}", b.e_out_sent);
+        let mut b = Accounts {
+            e0: 2.0,
+            ..Default::default()
+        };
+        assert!(!pc_step(&mut b, &input(&m, 25.0, &PcSettings::default())).active);
         // The floor is at most E0: with the paper-literal accounting (E0 = 0) the PC acts exactly as
         // without it, at W = 0.
         for e_in in [0.0, 0.2] {
@@ -948,13 +964,16 @@ mod tests {
             let od = pc_step(&mut d, &input(&m, 25.0, &PcSettings::default()));
             assert_eq!((oc.v, oc.active), (od.v, od.active));
         }
-        // A floor above E0 keeps back all of it, never more.
+        // A floor above E0 keeps back all of E0, never more: with 0.2 J received and E0 = 0.02 J the
+        // command may take the 0.2 J.
         let mut e = Accounts {
+            e_in_r: 0.2,
             e0: 0.02,
             ..Default::default()
         };
         let o = pc_step(&mut e, &input(&m, 25.0, &s));
-        assert!(o.active && 0.01 * o.p_sent < 1e-12);
+        assert!(o.active);
+        assert!((e.e_out_sent - 0.2).abs() < 1e-12, "{}", e.e_out_sent);
     }
 
     #[test]

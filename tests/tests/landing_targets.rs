@@ -1106,7 +1106,7 @@ fn assert_passive_with_a_slower_autopilot(cases: &[(Algorithm, f64, f64)]) {
 }
 
 /// R8 with a slower autopilot in light turbulence, in both masters: `dt_autopilot` 0.02 / 0.03 /
-/// 0.05 s, delays 0.1-0.9 s in steps of 0.2 s, `fig9.ssv` seeds 1-3 (90 runs per master). A gust within
+/// 0.05 s, delays 0.1-0.9 s in steps of 0.2 s, `fig9.ssv` seeds 1-3 (45 runs per master). A gust within
 /// the step before a tick can move the effort by more than the model and the measured error allow
 /// (Jacobi, 0.03 s, 0.7 s, seed 2: TECS's lower thrust bound fell from 5.6 N to 0.07 N, -0.0035 J);
 /// the PC's floor of the observer (`w_floor`, 0.01 J of E0) pays such a misprediction.
@@ -1130,6 +1130,9 @@ fn passivity_holds_with_a_slower_autopilot_in_turbulence_in_both_masters() {
                     chunk
                         .iter()
                         .map(|&(algorithm, dt_ap, d, seed)| {
+                            let case = format!(
+                                "{algorithm:?}, dt_autopilot {dt_ap} s, {d} s, seed {seed}"
+                            );
                             let mut sets = delay_sets(d, true);
                             sets.push(format!("aircraft.dt_autopilot={dt_ap}"));
                             sets.push(format!("aircraft.turb_seed={seed}"));
@@ -1141,22 +1144,28 @@ fn passivity_holds_with_a_slower_autopilot_in_turbulence_in_both_masters() {
                                     ssv_files: vec![ssv("fig9.ssv")],
                                     sets,
                                     stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
-                                    record: vec!["tdpa_a.margin".into(), "tdpa_g.margin".into()],
+                                    record: vec![
+                                        "tdpa_a.margin".into(),
+                                        "tdpa_g.margin".into(),
+                                        "ugv.touchdown".into(),
+                                    ],
                                     decimation: 1,
                                     ..Options::default()
                                 },
                             )
-                            .expect("simulation");
-                            sim.run().expect("run");
+                            .unwrap_or_else(|e| panic!("{case}: {e}"));
+                            sim.run().unwrap_or_else(|e| panic!("{case}: {e}"));
                             let s = sim.take_series();
-                            let min = ["a", "g"]
+                            assert!(
+                                col(&s, "ugv.touchdown").last() == Some(&1.0),
+                                "{case}: no touchdown"
+                            );
+                            let m: Vec<f64> = ["a", "g"]
                                 .iter()
                                 .flat_map(|side| col(&s, &format!("tdpa_{side}.margin")).to_vec())
-                                .fold(f64::INFINITY, f64::min);
-                            let case = format!(
-                                "{algorithm:?}, dt_autopilot {dt_ap} s, {d} s, seed {seed}"
-                            );
-                            (case, min)
+                                .collect();
+                            assert!(m.iter().all(|x| x.is_finite()), "{case}: margin not finite");
+                            (case, m.into_iter().fold(f64::INFINITY, f64::min))
                         })
                         .collect::<Vec<_>>()
                 })
@@ -1166,7 +1175,7 @@ fn passivity_holds_with_a_slower_autopilot_in_turbulence_in_both_masters() {
             .flat_map(|h| h.join().expect("runs"))
             .collect()
     });
-    assert_eq!(worst.len(), 90);
+    assert_eq!(worst.len(), cases.len());
     let bad: Vec<_> = worst.iter().filter(|(_, m)| *m < -MARGIN_TOL).collect();
     assert!(
         bad.is_empty(),
