@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{9f966b15-f317-85cb-adc8-a84137360089}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Aircraft" guid="{c0a95a86-44c4-88c7-9abe-f644c7e36de5}" description="6-DOF Aerosonde fixed-wing UAV (Beard &amp; McLain) with TECS on ground speed, lateral autopilot, steady wind, Dryden turbulence and 1-cosine gust" author="The uav-ugv-landing developers" version="0.1.0" copyright="Copyright (c) 2026 The uav-ugv-landing developers" license="MIT OR Apache-2.0 (texts in documentation/LICENSE-MIT.txt, documentation/LICENSE-APACHE.txt)" generationTool="fmi2-export (uav-ugv-landing)" generationDateAndTime="2026-12-18T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aircraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -626,10 +626,10 @@
       <Unknown index="47" dependencies="4 5 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="48" dependencies="4 5 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="49" dependencies="" dependenciesKind=""/>
-      <Unknown index="50" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="4 5" dependenciesKind="dependent dependent"/>
       <Unknown index="51" dependencies="" dependenciesKind=""/>
       <Unknown index="52" dependencies="" dependenciesKind=""/>
-      <Unknown index="53" dependencies="5" dependenciesKind="dependent"/>
+      <Unknown index="53" dependencies="4 5" dependenciesKind="dependent dependent"/>
       <Unknown index="54" dependencies="" dependenciesKind=""/>
       <Unknown index="55" dependencies="" dependenciesKind=""/>
       <Unknown index="56" dependencies="" dependenciesKind=""/>

@@ -340,7 +340,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         |m| m.effort_line().dt_lo_dh,
     )
     .unit("N/m")
-    .depends_on(&["h_dot_des"]);
+    .depends_on(&["h_des", "h_dot_des"]);
     t.output(
         "dT_cmd_hi_dh",
         "Slope of T_cmd_hi with respect to h_des",
@@ -359,7 +359,7 @@ pub(crate) fn declare(t: &mut VarTable<Aircraft>) {
         |m| m.effort_line().dt_lo_dhdot,
     )
     .unit("N.s/m")
-    .depends_on(&["h_dot_des"]);
+    .depends_on(&["h_des", "h_dot_des"]);
     t.output(
         "dT_cmd_hi_dhdot",
         "Slope of T_cmd_hi with respect to h_dot_des",

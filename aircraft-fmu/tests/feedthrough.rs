@@ -55,6 +55,17 @@ fn every_output_declares_the_inputs_it_depends_on_directly() {
             ),
         ),
         (
+            // At 22 m/s with the envelope raised (the lower thrust bound then leaves its clamp with
+            // the height command: the lower bound's slopes move with h_des).
+            "flare at 22 m/s",
+            point(
+                &[("V_k0", 22.0), ("FW_AIRSPD_MAX", 28.0)],
+                &[("V_k_des", 22.0), ("h_des", 12.0), ("h_dot_des", -1.0)],
+                &[("flare", true)],
+                150,
+            ),
+        ),
+        (
             "mean wind and turbulence",
             point(
                 &[("wind_x", -3.0), ("wind_y", 2.0)],
