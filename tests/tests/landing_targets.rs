@@ -474,6 +474,18 @@ fn assert_passive_on_the_platform(runs: &[Run], what: &str) {
 /// slope 1.25 times the model's, outside `pc_safety`'s 1 +- 0.2: it is met by the bound's slack.)
 #[test]
 fn passivity_holds_under_effort_model_error() {
+    passive_under_effort_model_error(&["fig9.ssv"]);
+}
+
+/// R8 under model error with the 22 m/s parameter set (`landing22.ssv`): the same 18 runs. Before the
+/// PC's floor (`w_floor`) the offset -20 % run at 0.5 s stayed at -9.0e-4 J on the aircraft: its
+/// thrust left the lower bound (0 N) within one step, beyond what the measured error allowed.
+#[test]
+fn passivity_holds_under_effort_model_error_in_the_22_m_s_set() {
+    passive_under_effort_model_error(&["fig9.ssv", "landing22.ssv"]);
+}
+
+fn passive_under_effort_model_error(ssvs: &'static [&'static str]) {
     let errors: [(&str, &[&str]); 6] = [
         ("slope +20 %", &["model_err_slope=0.2"]),
         ("slope -20 %", &["model_err_slope=-0.2"]),
@@ -492,7 +504,7 @@ fn passivity_holds_under_effort_model_error() {
                 for side in ["a", "g"] {
                     sets.extend(err.iter().map(|e| format!("tdpa_{side}.{e}")));
                 }
-                (format!("T = {d} s, {name}"), &["fig9.ssv"][..], sets)
+                (format!("T = {d} s, {name}"), ssvs, sets)
             })
             .collect(),
     );
