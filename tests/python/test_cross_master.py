@@ -162,7 +162,7 @@ def test_jacobi_master_agrees_with_libcosim_to_rounding(libcosim, jacobi):
     assert gap[0] - gap[-1] > 100.0
 
 
-@pytest.mark.skip(reason="not met: Gauss-Seidel and libcosim's Jacobi differ by 0.064 m (ugv.x; 0.039 m in ugv.y, 0.055 m in aircraft.h, 0.063 m in aircraft.x) over 40 s, within V_max h = 0.2 m, but not by O(h): with half the step Gauss-Seidel and Jacobi differ by 0.91 m in ugv.x and 0.0068 m in aircraft.y (0.0019 m at h), as the PC switches on at other steps (README)")
+@pytest.mark.skip(reason="not met: Gauss-Seidel and libcosim's Jacobi differ by 0.064 m (ugv.x; 0.039 m in ugv.y, 0.055 m in aircraft.h, 0.063 m in aircraft.x) over 40 s, within V_max h = 0.2 m, but not by O(h): with half the step Gauss-Seidel and Jacobi differ by 0.91 m in ugv.x and 0.0068 m in aircraft.y (0.0019 m at h), as the PC switches on at other steps: the run is not converged in the step (the ground's PC acts until 7.18 / 7.62 / 8.26 s at 10 / 5 / 2.5 ms in Gauss-Seidel, 8.12 s at 5 ms in Jacobi; README)")
 def test_gauss_seidel_differs_from_libcosim_by_the_one_step_lag(tmp, libcosim):
     _, lc = libcosim
     gs = run_master(tmp, "gs")
