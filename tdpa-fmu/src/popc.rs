@@ -715,8 +715,14 @@ mod tests {
 
     /// Accounts with `e` J of received input energy and nothing spent.
     fn credited(e: f64) -> Accounts {
+        stored(e, 0.0)
+    }
+
+    /// Accounts with `e_in` J of received input energy, an initial storage of `e0` J, nothing spent.
+    fn stored(e_in: f64, e0: f64) -> Accounts {
         Accounts {
-            e_in_r: e,
+            e_in_r: e_in,
+            e0,
             ..Default::default()
         }
     }
@@ -901,10 +907,7 @@ mod tests {
     fn initial_storage_is_credited_and_spent_once() {
         let s = PcSettings::default();
         let m = model(12.0, 5.5);
-        let mut a = Accounts {
-            e0: 1.0,
-            ..Default::default()
-        };
+        let mut a = stored(0.0, 1.0);
         // 25 m/s: P = 39.5 * 5 = 197.5 W, 1.975 J a step: the first 1 J passes through the storage.
         let o = pc_step(&mut a, &input(&m, 25.0, &s));
         assert!(o.active);
@@ -923,10 +926,7 @@ mod tests {
         let m = model(12.0, 5.5);
         // E0 = 0.2 J: the PC lets out 0.15 J and keeps 0.05 J, so an effort that turns out 10 %
         // above the model's (0.015 J more) is paid from the floor, W stays >= 0.
-        let mut a = Accounts {
-            e0: 0.2,
-            ..Default::default()
-        };
+        let mut a = stored(0.0, 0.2);
         let o = pc_step(&mut a, &input(&m, 25.0, &s));
         assert!(o.active && !o.incomplete);
         assert!(
@@ -937,24 +937,15 @@ mod tests {
         let applied = 0.01 * 1.1 * m.long(o.v) * (o.v - 20.0);
         assert!(a.credit() - applied >= 0.0, "{applied}");
         // A command that leaves more than the floor passes unmodified.
-        let mut b = Accounts {
-            e0: 3.0,
-            ..Default::default()
-        };
+        let mut b = stored(0.0, 3.0);
         assert!(!pc_step(&mut b, &input(&m, 25.0, &s)).active);
         // One that fits W >= 0 but leaves less than the floor (1.975 J of 2 J) is modified to leave
         // the floor; without the floor it passes.
-        let mut b = Accounts {
-            e0: 2.0,
-            ..Default::default()
-        };
+        let mut b = stored(0.0, 2.0);
         let o = pc_step(&mut b, &input(&m, 25.0, &s));
         assert!(o.active && !o.incomplete);
         assert!((b.e_out_sent - 1.95).abs() < 1e-12, "{}", b.e_out_sent);
-        let mut b = Accounts {
-            e0: 2.0,
-            ..Default::default()
-        };
+        let mut b = stored(0.0, 2.0);
         assert!(!pc_step(&mut b, &input(&m, 25.0, &PcSettings::default())).active);
         // The floor is at most E0: with the paper-literal accounting (E0 = 0) the PC acts exactly as
         // without it, at W = 0.
@@ -966,11 +957,7 @@ mod tests {
         }
         // A floor above E0 keeps back all of E0, never more: with 0.2 J received and E0 = 0.02 J the
         // command may take the 0.2 J.
-        let mut e = Accounts {
-            e_in_r: 0.2,
-            e0: 0.02,
-            ..Default::default()
-        };
+        let mut e = stored(0.2, 0.02);
         let o = pc_step(&mut e, &input(&m, 25.0, &s));
         assert!(o.active);
         assert!((e.e_out_sent - 0.2).abs() < 1e-12, "{}", e.e_out_sent);

@@ -56,13 +56,22 @@ fn col<'a>(s: &'a Series, n: &str) -> &'a [f64] {
     s.column(n).unwrap_or_else(|| panic!("{n} not recorded"))
 }
 
-/// Run the landing with the `fig9.ssv` start (or another parameter set) and `sets` overrides.
-fn run(label: &str, ssvs: &[&str], sets: &[String], scenario: Option<&str>, stop: f64) -> Run {
+/// Run the landing with the `fig9.ssv` start (or another parameter set) and `sets` overrides, in
+/// the master `algorithm`.
+fn run(
+    label: &str,
+    ssvs: &[&str],
+    sets: &[String],
+    scenario: Option<&str>,
+    stop: f64,
+    algorithm: Algorithm,
+) -> Run {
     let sys = system();
     let mut sim = Simulation::new(
         sys,
         Options {
             stop_time: Some(stop),
+            algorithm,
             ssv_files: ssvs.iter().map(|n| ssv(n)).collect(),
             sets: sets.to_vec(),
             scenario: scenario.map(ssv),
@@ -112,7 +121,12 @@ fn run(label: &str, ssvs: &[&str], sets: &[String], scenario: Option<&str>, stop
             if on[k] > 0.5 && on[k - 1] > 0.5 {
                 n += 1;
                 act += usize::from(pc[k] > 0.5);
-                min = min.min(m[k]);
+                // A NaN margin makes the minimum NaN, which fails every `>=` bound.
+                min = if m[k].is_nan() {
+                    f64::NAN
+                } else {
+                    min.min(m[k])
+                };
             }
         }
         (if n > 0 { act as f64 / n as f64 } else { 0.0 }, min)
@@ -146,10 +160,20 @@ fn delay_sets(t: f64, on: bool) -> Vec<String> {
 
 /// Run every `(label, parameter sets, overrides)` of the Fig. 9 start for 150 s, one thread per run.
 fn run_all(specs: Vec<(String, &'static [&'static str], Vec<String>)>) -> Vec<Run> {
+    run_all_in(Algorithm::GaussSeidel, specs)
+}
+
+/// [`run_all`] in the master `algorithm`.
+fn run_all_in(
+    algorithm: Algorithm,
+    specs: Vec<(String, &'static [&'static str], Vec<String>)>,
+) -> Vec<Run> {
     std::thread::scope(|sc| {
         let hs: Vec<_> = specs
             .iter()
-            .map(|(label, ssvs, sets)| sc.spawn(move || run(label, ssvs, sets, None, 150.0)))
+            .map(|(label, ssvs, sets)| {
+                sc.spawn(move || run(label, ssvs, sets, None, 150.0, algorithm))
+            })
             .collect();
         hs.into_iter().map(|h| h.join().expect("run")).collect()
     })
@@ -586,6 +610,7 @@ fn fig11_runs() -> &'static [Run] {
                             &sets,
                             Some("fig11.json"),
                             90.0,
+                            Algorithm::GaussSeidel,
                         )
                     })
                 })
@@ -1124,75 +1149,38 @@ fn assert_passive_with_a_slower_autopilot(cases: &[(Algorithm, f64, f64)]) {
 /// the PC's floor of the observer (`w_floor`, 0.01 J of E0) pays such a misprediction.
 #[test]
 fn passivity_holds_with_a_slower_autopilot_in_turbulence_in_both_masters() {
-    let cases: Vec<(Algorithm, f64, f64, u32)> = [Algorithm::GaussSeidel, Algorithm::Jacobi]
-        .into_iter()
-        .flat_map(|a| {
-            [0.02, 0.03, 0.05].into_iter().flat_map(move |dt_ap| {
+    for algorithm in [Algorithm::GaussSeidel, Algorithm::Jacobi] {
+        let specs: Vec<_> = [0.02, 0.03, 0.05]
+            .into_iter()
+            .flat_map(|dt_ap| {
                 [0.1, 0.3, 0.5, 0.7, 0.9]
                     .into_iter()
-                    .flat_map(move |d| (1..=3).map(move |seed| (a, dt_ap, d, seed)))
+                    .flat_map(move |d| (1..=3).map(move |seed| (dt_ap, d, seed)))
             })
-        })
-        .collect();
-    let worst: Vec<(String, f64)> = std::thread::scope(|sc| {
-        let hs: Vec<_> = cases
-            .chunks(cases.len().div_ceil(4))
-            .map(|chunk| {
-                sc.spawn(move || {
-                    chunk
-                        .iter()
-                        .map(|&(algorithm, dt_ap, d, seed)| {
-                            let case = format!(
-                                "{algorithm:?}, dt_autopilot {dt_ap} s, {d} s, seed {seed}"
-                            );
-                            let mut sets = delay_sets(d, true);
-                            sets.push(format!("aircraft.dt_autopilot={dt_ap}"));
-                            sets.push(format!("aircraft.turb_seed={seed}"));
-                            let mut sim = Simulation::new(
-                                system(),
-                                Options {
-                                    stop_time: Some(150.0),
-                                    algorithm,
-                                    ssv_files: vec![ssv("fig9.ssv")],
-                                    sets,
-                                    stop_when: vec!["ugv.touchdown".into(), "ugv.crashed".into()],
-                                    record: vec![
-                                        "tdpa_a.margin".into(),
-                                        "tdpa_g.margin".into(),
-                                        "ugv.touchdown".into(),
-                                    ],
-                                    decimation: 1,
-                                    ..Options::default()
-                                },
-                            )
-                            .unwrap_or_else(|e| panic!("{case}: {e}"));
-                            sim.run().unwrap_or_else(|e| panic!("{case}: {e}"));
-                            let s = sim.take_series();
-                            assert!(
-                                col(&s, "ugv.touchdown").last() == Some(&1.0),
-                                "{case}: no touchdown"
-                            );
-                            let m: Vec<f64> = ["a", "g"]
-                                .iter()
-                                .flat_map(|side| col(&s, &format!("tdpa_{side}.margin")).to_vec())
-                                .collect();
-                            assert!(m.iter().all(|x| x.is_finite()), "{case}: margin not finite");
-                            (case, m.into_iter().fold(f64::INFINITY, f64::min))
-                        })
-                        .collect::<Vec<_>>()
-                })
+            .map(|(dt_ap, d, seed)| {
+                let mut sets = delay_sets(d, true);
+                sets.push(format!("aircraft.dt_autopilot={dt_ap}"));
+                sets.push(format!("aircraft.turb_seed={seed}"));
+                let label = format!("{algorithm:?}, dt_autopilot {dt_ap} s, {d} s, seed {seed}");
+                (label, &["fig9.ssv"][..], sets)
             })
             .collect();
-        hs.into_iter()
-            .flat_map(|h| h.join().expect("runs"))
-            .collect()
-    });
-    assert_eq!(worst.len(), cases.len());
-    let bad: Vec<_> = worst.iter().filter(|(_, m)| *m < -MARGIN_TOL).collect();
-    assert!(
-        bad.is_empty(),
-        "R8 in turbulence with a slower autopilot: {bad:?}"
-    );
+        assert_eq!(specs.len(), 45);
+        let runs = run_all_in(algorithm, specs);
+        let tab = table(&runs);
+        eprintln!("{tab}");
+        // Passivity is the target here; the touchdown verdict is not (with dt_autopilot 0.05 s one
+        // run, 0.1 s and seed 3 in Gauss-Seidel, touches down at 1.09 m/s, a crash), but every run
+        // must reach the platform, so that the margin covers a whole approach.
+        for r in &runs {
+            assert!(
+                r.min_margin_a >= -MARGIN_TOL && r.min_margin_g >= -MARGIN_TOL,
+                "R8 in turbulence with a slower autopilot {}\n{tab}",
+                r.label
+            );
+            assert!(r.touchdown, "{}: no touchdown\n{tab}", r.label);
+        }
+    }
 }
 
 /// R8 with a slower autopilot: `dt_autopilot` of two, three and five communication steps, and the default
